@@ -1,0 +1,8 @@
+file(GLOB VISORDER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT VISORDER_APP_SOURCES)
+  return()
+endif()
+add_executable(visorder ${VISORDER_APP_SOURCES})
+target_link_libraries(visorder PRIVATE visorder::visorder visorder_families)
+visorder_target_warnings(visorder)
+install(TARGETS visorder RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,112 @@
+// The exact fallbacks of every filtered predicate. This is the one translation unit of lib/ that
+// includes CGAL: CGAL::Mpzf represents every double exactly and adds, subtracts and multiplies
+// without rounding, so each polynomial below is evaluated exactly from the double inputs.
+#include <CGAL/Mpzf.h>
+
+#include <cmath>
+
+#include "core/check.h"
+#include "predicates/exact.h"
+
+namespace vo::exact {
+
+namespace {
+
+using Z = CGAL::Mpzf;
+
+struct ZVec {
+    Z x, y, z;
+};
+
+Z zd(double v) {
+    VO_CHECK_MSG(std::isfinite(v), "exact predicate called with a non-finite input");
+    return Z(v);
+}
+ZVec zv(const Vec3& v) { return {zd(v.x), zd(v.y), zd(v.z)}; }
+ZVec sub(const ZVec& a, const ZVec& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+ZVec crs(const ZVec& a, const ZVec& b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+Z dt(const ZVec& a, const ZVec& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Z det(const ZVec& a, const ZVec& b, const ZVec& c) { return dt(a, crs(b, c)); }
+
+Sign to_sign(const Z& z) {
+    int s = static_cast<int>(z.sign());
+    return s > 0 ? Sign::positive : (s < 0 ? Sign::negative : Sign::zero);
+}
+
+}  // namespace
+
+Sign orient2d(Vec2 a, Vec2 b, Vec2 c) {
+    Z ax = zd(a.x), ay = zd(a.y);
+    return to_sign((zd(b.x) - ax) * (zd(c.y) - ay) - (zd(b.y) - ay) * (zd(c.x) - ax));
+}
+
+Sign orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+    ZVec za = zv(a);
+    return to_sign(det(sub(zv(b), za), sub(zv(c), za), sub(zv(d), za)));
+}
+
+Sign orient_dir(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& v) {
+    ZVec za = zv(a);
+    return to_sign(dt(crs(sub(zv(b), za), sub(zv(c), za)), zv(v)));
+}
+
+Sign ray_side(const Vec3& a, const Vec3& b, const Vec3& o, const Vec3& d) {
+    ZVec zo = zv(o);
+    return to_sign(det(sub(zv(a), zo), sub(zv(b), zo), zv(d)));
+}
+
+Sign det_dir(const Vec3& a, const Vec3& b, const Vec3& v, const Vec3& w) {
+    return to_sign(det(sub(zv(b), zv(a)), zv(v), zv(w)));
+}
+
+Sign det3(const Vec3& u, const Vec3& v, const Vec3& w) { return to_sign(det(zv(u), zv(v), zv(w))); }
+
+Sign cross_dot(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e,
+               const Vec3& f) {
+    ZVec za = zv(a), zd_ = zv(d);
+    ZVec n1 = crs(sub(zv(b), za), sub(zv(c), za));
+    ZVec n2 = crs(sub(zv(e), zd_), sub(zv(f), zd_));
+    return to_sign(dt(n1, n2));
+}
+
+Sign closed_volume(const Vec3* p, const int (*tris)[3], std::size_t ntris) {
+    ZVec p0 = zv(p[0]);
+    Z sum(0);
+    for (std::size_t t = 0; t < ntris; ++t)
+        sum = sum + det(sub(zv(p[tris[t][0]]), p0), sub(zv(p[tris[t][1]]), p0),
+                        sub(zv(p[tris[t][2]]), p0));
+    return to_sign(sum);
+}
+
+// Section 4.1 / HARD-PARTS §4: t_i = n_i / D_i with n_i = N_i.(a_i - o), D_i = N_i.d; the sign
+// of t_1 - t_2 is sign(D_1 D_2) times the first non-zero coefficient of n_1 D_2 - n_2 D_1 as a
+// polynomial in the perturbation parameter eps.
+Sign compare_hits(const Triangle3& f1, const Triangle3& f2, const Vec3& o, const Vec3& d,
+                  const Vec3& p1, const Vec3& p2, bool move_origin) {
+    ZVec zo = zv(o), zdir = zv(d), zp1 = zv(p1), zp2 = zv(p2);
+    ZVec a1 = zv(f1.a), a2 = zv(f2.a);
+    ZVec n1 = crs(sub(zv(f1.b), a1), sub(zv(f1.c), a1));
+    ZVec n2 = crs(sub(zv(f2.b), a2), sub(zv(f2.c), a2));
+    Z num1 = dt(n1, sub(a1, zo)), num2 = dt(n2, sub(a2, zo));
+    Z den1 = dt(n1, zdir), den2 = dt(n2, zdir);
+    Sign dsign = to_sign(den1) * to_sign(den2);
+    VO_CHECK_MSG(dsign != Sign::zero, "compare_hits: ray parallel to a face plane");
+    Z c[3];
+    c[0] = num1 * den2 - num2 * den1;
+    if (move_origin) {  // n_i(eps) = n_i - eps N_i.p1 - eps^2 N_i.p2, D_i constant
+        c[1] = dt(n2, zp1) * den1 - dt(n1, zp1) * den2;
+        c[2] = dt(n2, zp2) * den1 - dt(n1, zp2) * den2;
+    } else {  // D_i(eps) = D_i + eps N_i.p1 + eps^2 N_i.p2, n_i constant
+        c[1] = num1 * dt(n2, zp1) - num2 * dt(n1, zp1);
+        c[2] = num1 * dt(n2, zp2) - num2 * dt(n1, zp2);
+    }
+    for (const Z& ci : c) {
+        Sign s = to_sign(ci);
+        if (s != Sign::zero) return s * dsign;
+    }
+    return Sign::zero;
+}
+
+}  // namespace vo::exact

@@ -1,0 +1,1 @@
+visorder_library(view SOURCES view.cpp PUBLIC_DEPS visorder::core visorder::predicates)
