@@ -32,6 +32,7 @@ struct Mesh {
     int64_t file_cell_count = 0;
     std::map<int, int64_t> skipped_by_vtk_type;  // lower-dimensional cells skipped, by VTK type
     std::string source;                          // file it came from, for messages
+    std::vector<std::string> notices;            // what the reader skipped or assumed
 
     std::size_t num_points() const { return points.size(); }
     std::size_t num_cells() const { return cell_types.size(); }
