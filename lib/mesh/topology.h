@@ -35,12 +35,13 @@ struct ExteriorTri {
     int32_t face;  // the polygon face it belongs to
 };
 
-// One entry of a cell's adjacency: the interior triangle and the neighbour across it.
-// `inner` tells whether the cell is the triangle's inner cell.
+// One entry of a cell's adjacency: the interior triangle and the neighbour across it, packed in
+// 8 bytes (the sign of `code` tells whether the cell is the triangle's inner cell).
 struct CellLink {
-    int32_t tri;
+    int32_t code;  // tri if the cell is the inner cell, ~tri if it is the outer cell
     int32_t neighbour;
-    bool inner;
+    int32_t tri() const { return code >= 0 ? code : ~code; }
+    bool inner() const { return code >= 0; }
 };
 
 struct TopologyReport {
