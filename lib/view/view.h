@@ -69,6 +69,8 @@ public:
         double ny = 1.0 - 2.0 * (j + 0.5) / view_.height;
         return ny * scale_;
     }
+    double aspect() const { return aspect_; }  // width / height
+    double scale() const { return scale_; }    // tan(fovy/2), or ortho_height/2
 
     // Approximate: continuous raster coordinates of a point (x right, y down, pixel centres at
     // half-integers) and its depth (p - eye) . f. For bounding boxes only.

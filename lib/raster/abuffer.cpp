@@ -1,0 +1,109 @@
+#include "raster/abuffer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/check.h"
+
+namespace vo {
+
+PixStats& PixStats::operator+=(const PixStats& o) {
+    fragments += o.fragments, head_insertions += o.head_insertions, exact_depth += o.exact_depth;
+    tie_groups += o.tie_groups, anomalies += o.anomalies, pairs += o.pairs;
+    return *this;
+}
+
+void PixTile::reset(const PixelRect& rect) {
+    rect_ = rect;
+    heads_.assign(static_cast<std::size_t>(rect.area()), -1);
+    pool_.clear();
+}
+
+std::size_t PixTile::memory_bytes() const {
+    return heads_.capacity() * sizeof(int32_t) + pool_.capacity() * sizeof(Entry) +
+           (seq_.capacity() + group_.capacity()) * sizeof(int32_t);
+}
+
+// Filtered exact depth order of two hits on the pixel's ray (HARD-PARTS §4): the float values
+// decide when their difference exceeds both error bounds; otherwise the exact comparison of
+// t = N.(a - o) / N.d by cross-multiplication, for the ray perturbed as the top-left rule
+// perturbs it (direction or origin moved by eps r - eps^2 u). Positive: x is farther.
+Sign PixTile::compare(const Entry& x, const Entry& y, int i, int j, const std::vector<PixFace>& faces,
+                      const PixelGrid& grid, ExactContext& ctx, PixStats& stats) const {
+    double diff = x.t - y.t;
+    double bound = (static_cast<double>(x.err) + static_cast<double>(y.err)) * (1.0 + 4.0 * bounds::kUnitRoundoff);
+    if (diff > bound) return Sign::positive;
+    if (-diff > bound) return Sign::negative;
+    ++stats.exact_depth;
+    ++ctx.stats[PredicateKind::hit_depth];
+    if (!ctx.exact()) return sign_of(diff);
+    const PixFace &fx = faces[static_cast<std::size_t>(x.face)], &fy = faces[static_cast<std::size_t>(y.face)];
+    const Camera& cam = grid.camera();
+    Ray ray = grid.ray(i, j);
+    return exact::compare_hits({fx.a, fx.b, fx.c}, {fy.a, fy.b, fy.c}, ray.origin, ray.dir,
+                               cam.right(), -cam.up(), !cam.perspective());
+}
+
+// PIX lists are kept in decreasing depth from the head (section 4.1). The new entry goes in
+// front of the first entry it is not nearer than; with faces scanned nearest first this is
+// nearly always the head.
+void PixTile::insert(int i, int j, const PixelHit& hit, int32_t face, const std::vector<PixFace>& faces,
+                     const PixelGrid& grid, ExactContext& ctx, PixStats& stats) {
+    ++stats.fragments;
+    const std::size_t p = static_cast<std::size_t>(j - rect_.y0) * static_cast<std::size_t>(rect_.x1 - rect_.x0 + 1) +
+                          static_cast<std::size_t>(i - rect_.x0);
+    // The stored error is rounded up to float; infinite bounds stay infinite.
+    float err = static_cast<float>(hit.t_err);
+    if (static_cast<double>(err) < hit.t_err) err = std::nextafter(err, std::numeric_limits<float>::infinity());
+    Entry x{hit.t, err, face, -1, false};
+    auto idx = static_cast<int32_t>(pool_.size());
+    int32_t prev = -1, cur = heads_[p];
+    Sign s = Sign::positive;
+    while (cur >= 0) {
+        s = compare(x, pool_[static_cast<std::size_t>(cur)], i, j, faces, grid, ctx, stats);
+        if (s != Sign::negative) break;
+        prev = cur;
+        cur = pool_[static_cast<std::size_t>(cur)].next;
+    }
+    x.next = cur;
+    x.tie_next = cur >= 0 && s == Sign::zero;
+    pool_.push_back(x);
+    if (prev < 0) {
+        heads_[p] = idx;
+        ++stats.head_insertions;
+    } else {
+        pool_[static_cast<std::size_t>(prev)].next = idx;
+    }
+}
+
+// Far to near, the faces must alternate back, front, back, ... (the ray leaves the mesh last
+// through a back face). Entries of equal depth (coplanar faces of touching components) come in
+// groups; each group is emitted in the order that keeps the alternation (section 4.1 leaves
+// this open; this is our rule).
+bool PixTile::arrange(int32_t head, const std::vector<PixFace>& faces, PixStats& stats) {
+    seq_.clear();
+    bool ok = true;
+    Sign expect = Sign::negative;
+    for (int32_t e = head; e >= 0;) {
+        group_.clear();
+        group_.push_back(pool_[static_cast<std::size_t>(e)].face);
+        while (pool_[static_cast<std::size_t>(e)].tie_next) {
+            e = pool_[static_cast<std::size_t>(e)].next;
+            group_.push_back(pool_[static_cast<std::size_t>(e)].face);
+        }
+        e = pool_[static_cast<std::size_t>(e)].next;
+        if (group_.size() > 1) ++stats.tie_groups;
+        while (!group_.empty()) {
+            auto it = std::find_if(group_.begin(), group_.end(), [&](int32_t f) {
+                return faces[static_cast<std::size_t>(f)].facing == expect;
+            });
+            if (it == group_.end()) ok = false, it = group_.begin();
+            seq_.push_back(*it);
+            expect = -faces[static_cast<std::size_t>(*it)].facing;
+            group_.erase(it);
+        }
+    }
+    return ok;
+}
+
+}  // namespace vo

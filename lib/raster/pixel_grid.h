@@ -1,0 +1,63 @@
+#pragma once
+// The pixel rays of a view, decomposed for scanning: the ray of pixel (i, j) varies as
+// column(i) + row(j) (Camera::pixel_ray evaluates exactly that sum), so per-triangle edge
+// functions can be evaluated as one per-column and one per-row dot product. Also the maps
+// between image-plane coordinates and pixel indices used for conservative bounding boxes.
+#include <vector>
+
+#include "core/vec.h"
+#include "view/view.h"
+
+namespace vo {
+
+// An inclusive rectangle of pixels; empty when x0 > x1 or y0 > y1.
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+    bool empty() const { return x0 > x1 || y0 > y1; }
+    long long area() const { return empty() ? 0 : static_cast<long long>(x1 - x0 + 1) * (y1 - y0 + 1); }
+    PixelRect intersect(const PixelRect& o) const {
+        return {std::max(x0, o.x0), std::max(y0, o.y0), std::min(x1, o.x1), std::min(y1, o.y1)};
+    }
+    void extend(const PixelRect& o) {
+        if (o.empty()) return;
+        if (empty()) *this = o;
+        else x0 = std::min(x0, o.x0), y0 = std::min(y0, o.y0), x1 = std::max(x1, o.x1), y1 = std::max(y1, o.y1);
+    }
+};
+
+class PixelGrid {
+public:
+    explicit PixelGrid(const Camera& cam);
+
+    const Camera& camera() const { return *cam_; }
+    int width() const { return cam_->width(); }
+    int height() const { return cam_->height(); }
+    PixelRect screen() const { return {0, 0, width() - 1, height() - 1}; }
+    bool perspective() const { return cam_->perspective(); }
+
+    // column(i) + row(j), componentwise in that order, is the varying part of the pixel ray:
+    // its direction (perspective) or its origin (orthographic). Bit-identical to pixel_ray.
+    const Vec3& column(int i) const { return col_[static_cast<std::size_t>(i)]; }
+    const Vec3& row(int j) const { return row_[static_cast<std::size_t>(j)]; }
+    Ray ray(int i, int j) const { return cam_->pixel_ray(i, j); }
+    // The fixed part: the eye (perspective origin) or f (orthographic direction).
+    const Vec3& fixed() const { return cam_->perspective() ? cam_->eye() : cam_->forward(); }
+
+    // Componentwise maxima of |column(i)| and |row(j)| over the whole image (error bounds).
+    const Vec3& column_max() const { return col_max_; }
+    const Vec3& row_max() const { return row_max_; }
+
+    // Image-plane coordinates: the pixel ray's varying part is base + X r + Y u with
+    // X = column_factor(i), Y = row_factor(j). Approximate inverse maps to pixel indices.
+    double x_of(int i) const { return cam_->column_factor(i); }
+    double y_of(int j) const { return cam_->row_factor(j); }
+    double column_at(double x) const;  // continuous column index (centres at integers)
+    double row_at(double y) const;
+
+private:
+    const Camera* cam_;
+    std::vector<Vec3> col_, row_;
+    Vec3 col_max_, row_max_;
+};
+
+}  // namespace vo
