@@ -28,6 +28,19 @@ std::map<std::string, std::string> small_params(const std::string& family) {
     return {};
 }
 
+// FNV-1a over the bytes of the points, scalars and connectivity.
+uint64_t fingerprint(const Mesh& m) {
+    uint64_t h = 0xcbf29ce484222325ull;
+    auto mix = [&](const void* data, std::size_t n) {
+        const unsigned char* b = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 0x100000001b3ull;
+    };
+    mix(m.points.data(), m.points.size() * sizeof(Vec3));
+    mix(m.point_scalars.data(), m.point_scalars.size() * sizeof(double));
+    mix(m.connectivity.data(), m.connectivity.size() * sizeof(int32_t));
+    return h;
+}
+
 }  // namespace
 
 // Reference values: SplitMix64 from state 0 (published), and xoshiro256** seeded by it, as
@@ -221,6 +234,23 @@ TEST_P(EveryFamily, ScalarIsNonConstantAndFinite) {
     EXPECT_LT(*lo, *hi);
     EXPECT_GE(*lo, 0.0);
     EXPECT_LE(*hi, 1.0);
+}
+
+// Pins the exact arrays (little-endian IEEE doubles): the generators use only IEEE-exact
+// operations and their own RNG and sine, so these values must hold on every platform; a change
+// here means every stored seed now names a different mesh.
+TEST(Registry, FingerprintsArePinned) {
+    const std::map<std::string, uint64_t> expected = {
+        {"slabs", 0xac713b35fe0d1669ull},
+        {"helix", 0x7c16ff74fc26c630ull},
+        {"sticks", 0xe2370d0f20bc36e9ull},
+        {"spheres", 0xd5a5459bf1b71b02ull}};
+    for (const auto& [name, value] : expected) {
+        std::map<std::string, std::string> params = small_params(name);
+        if (name == "slabs") params["jitter"] = "0.05", params["rx"] = "30";
+        uint64_t got = fingerprint(families::generate(name, params, 5));
+        EXPECT_EQ(got, value) << name << " 0x" << std::hex << got;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, EveryFamily,
