@@ -16,7 +16,9 @@ struct PixFace {
     Vec3 a, b, c;
     int32_t cell;
     int32_t id;  // caller's id (index into Topology::exterior_tris)
-    Sign facing;
+    Sign facing;      // exact, not zero
+    PixelRect rect;   // conservative rectangle of the pixels it may cover
+    bool rect_exact;  // rect came from a full clip (false: the whole screen, clip per tile)
 };
 
 // A pseudo-neighbour pair found at a pixel: the ray leaves `occluder` through back face
@@ -84,7 +86,9 @@ void PixTile::run(const PixelGrid& grid, const PixelRect& rect, const std::vecto
     for (std::size_t k = 0; k < count; ++k) {
         const int32_t f = order[k];
         const PixFace& face = faces[static_cast<std::size_t>(f)];
-        if (!scan_.setup(grid, face.a, face.b, face.c, rect, ctx)) continue;
+        if (!scan_.setup(grid, face.a, face.b, face.c, rect, face.facing,
+                         face.rect_exact ? &face.rect : nullptr, ctx))
+            continue;
         scan_.scan(ctx, [&](int i, int j, const PixelHit& hit) {
             insert(i, j, hit, f, faces, grid, ctx, stats);
         });

@@ -53,44 +53,67 @@ int clip_polygon(const Pt* in, int n, const double h[3], double slack, Pt* out) 
 
 bool TriangleScan::setup(const PixelGrid& grid, const Vec3& a, const Vec3& b, const Vec3& c,
                          const PixelRect& clip, ExactContext& ctx) {
+    return setup(grid, a, b, c, clip, grid.camera().facing(a, b, c, ctx), nullptr, ctx);
+}
+
+bool TriangleScan::setup(const PixelGrid& grid, const Vec3& a, const Vec3& b, const Vec3& c,
+                         const PixelRect& clip, Sign facing, const PixelRect* hint, ExactContext&) {
     grid_ = &grid;
     v_[0] = a, v_[1] = b, v_[2] = c;
-    facing_ = grid.camera().facing(a, b, c, ctx);
+    facing_ = facing;
     if (facing_ == Sign::zero) return false;
     sigma_ = facing_ == Sign::positive ? -1.0 : 1.0;
-    if (!setup_edges(ctx) || !setup_rect(clip)) return false;
+    if (!setup_edges()) return false;
+    if (hint) {
+        rect_ = hint->intersect(clip);
+        if (rect_.empty()) return false;
+    } else if (!setup_rect(clip)) {
+        return false;
+    }
     setup_columns();
     setup_depth();
     return true;
 }
 
-// Edge functions, their image-plane forms and the top-left tie-break of each edge.
-bool TriangleScan::setup_edges(ExactContext& ctx) {
+// The top-left tie-break of edge k, computed the first time a centre falls exactly on it.
+// Perspective, direction perturbed by eps r - eps^2 u: E' = G.r, then -G.u. Orthographic,
+// origin perturbed likewise: E' = -r.M, then u.M with M = (q - p) x f.
+bool TriangleScan::owns_tie(int k, ExactContext& ctx) const {
+    const Edge& e = e_[k];
+    if (e.owns_tie >= 0) return e.owns_tie != 0;
+    const Camera& cam = grid_->camera();
+    const Vec3 &p = v_[k], &q = v_[(k + 1) % 3];
+    Sign tie;
+    if (cam.perspective()) {
+        tie = ray_side(p, q, cam.eye(), cam.right(), ctx);
+        if (tie == Sign::zero) tie = -ray_side(p, q, cam.eye(), cam.up(), ctx);
+    } else {
+        tie = -det_dir(p, q, cam.forward(), cam.right(), ctx);
+        if (tie == Sign::zero) tie = det_dir(p, q, cam.forward(), cam.up(), ctx);
+    }
+    e.owns_tie = tie == (sigma_ > 0 ? Sign::positive : Sign::negative) ? 1 : 0;
+    return e.owns_tie != 0;
+}
+
+// Edge functions and their image-plane forms (the tie-breaks are computed lazily).
+bool TriangleScan::setup_edges() {
     const Camera& cam = grid_->camera();
     const Vec3 &eye = cam.eye(), &f = cam.forward(), &r = cam.right(), &u = cam.up();
-    const Sign sigma = sigma_ > 0 ? Sign::positive : Sign::negative;
     for (int k = 0; k < 3; ++k) {
         const Vec3 &p = v_[k], &q = v_[(k + 1) % 3];
         Edge& e = e_[k];
-        Sign tie;
+        e.owns_tie = -1;
         if (cam.perspective()) {
             Vec3 A = p - eye, B = q - eye;
             e.g = cross(A, B), e.gabs = monomials(A, B);
-            // Perturbed direction d + eps r - eps^2 u: E' = G.r, then -G.u.
-            tie = ray_side(p, q, eye, r, ctx);
-            if (tie == Sign::zero) tie = -ray_side(p, q, eye, u, ctx);
             e.h[0] = dot(e.g, f), e.h[1] = dot(e.g, r), e.h[2] = dot(e.g, u);
             e.err = in_range(A, B) ? 0.0 : kInf;
         } else {
             Vec3 B = q - p;
             e.g = cross(B, f), e.gabs = monomials(B, f);
-            // Perturbed origin o + eps r - eps^2 u: E' = -r.M, then u.M with M = (q - p) x f.
-            tie = -det_dir(p, q, f, r, ctx);
-            if (tie == Sign::zero) tie = det_dir(p, q, f, u, ctx);
             e.h[0] = dot(e.g, p - eye), e.h[1] = -dot(e.g, r), e.h[2] = -dot(e.g, u);
             e.err = in_range(B, f) ? 0.0 : kInf;
         }
-        e.owns_tie = tie == sigma;
         if (!std::isfinite(e.h[0] + e.h[1] + e.h[2])) return false;
     }
     return true;
@@ -236,7 +259,7 @@ bool TriangleScan::inside_uncertain(int k, int i, int j, double value, ExactCont
     } else {
         s = sign_of(value);  // float_only: the float value, already multiplied by sigma
     }
-    if (s == Sign::zero) return e_[k].owns_tie;
+    if (s == Sign::zero) return owns_tie(k, ctx);
     return s == Sign::positive;
 }
 

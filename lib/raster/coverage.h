@@ -38,6 +38,11 @@ public:
     // it is edge-on (facing zero: no ray crosses its interior) or covers no pixel of `clip`.
     bool setup(const PixelGrid& grid, const Vec3& a, const Vec3& b, const Vec3& c,
                const PixelRect& clip, ExactContext& ctx);
+    // The same, with the facing already known (exactly) and, optionally, a conservative
+    // rectangle of the covered pixels (e.g. from projected vertices) that replaces the
+    // image-plane clipping.
+    bool setup(const PixelGrid& grid, const Vec3& a, const Vec3& b, const Vec3& c,
+               const PixelRect& clip, Sign facing, const PixelRect* hint, ExactContext& ctx);
 
     // Front-facing (positive), back-facing (negative); valid after a successful setup.
     Sign facing() const { return facing_; }
@@ -59,11 +64,12 @@ private:
         Vec3 gabs;      // magnitudes of g's monomials
         double err;     // |E - E~| <= err + u |E~| for every pixel of rect()
         double bound;   // |E~| > bound decides the sign (+inf: always exact)
-        bool owns_tie;  // top-left outcome for a centre exactly on the edge
+        mutable int8_t owns_tie;  // top-left outcome on the edge: -1 not yet computed, 0, 1
         double h[3];    // E ~ h0 + h1 X + h2 Y over the image plane (bounding only)
     };
 
-    bool setup_edges(ExactContext& ctx);
+    bool setup_edges();
+    bool owns_tie(int k, ExactContext& ctx) const;
     bool setup_rect(const PixelRect& clip);
     void setup_columns();
     void setup_depth();

@@ -27,31 +27,39 @@ void PnCollector::add(const PnFound& p) {
     head_[c] = static_cast<int32_t>(nodes_.size() - 1);
 }
 
+// Counting sort of every thread's nodes by occluder (thread order kept, so the first thread's
+// evidence wins for a pair found by two), then duplicates across threads removed per cell.
 PnGraph::PnGraph(std::size_t ncells, const std::vector<PnCollector>& parts) {
     std::size_t total = 0;
     for (const auto& p : parts) total += p.nodes_.size();
     if (total == 0) return;
-    struct Item {
-        int32_t occluder, occluded;
-        PnEvidence ev;
-    };
-    std::vector<Item> items;
-    items.reserve(total);
+    std::vector<int64_t> count(ncells + 1, 0);
     for (const auto& p : parts)
-        for (const auto& n : p.nodes_) items.push_back({n.occluder, n.occluded, n.ev});
-    // Stable: the first thread's (first found) evidence is kept for duplicates across threads.
-    std::stable_sort(items.begin(), items.end(), [](const Item& x, const Item& y) {
-        return x.occluder < y.occluder || (x.occluder == y.occluder && x.occluded < y.occluded);
-    });
+        for (const auto& n : p.nodes_) ++count[static_cast<std::size_t>(n.occluder) + 1];
+    for (std::size_t c = 0; c < ncells; ++c) count[c + 1] += count[c];
+    std::vector<int32_t> occ(total);
+    std::vector<PnEvidence> ev(total);
+    std::vector<int64_t> fill(count.begin(), count.end() - 1);
+    for (const auto& p : parts)
+        for (const auto& n : p.nodes_) {
+            auto k = static_cast<std::size_t>(fill[static_cast<std::size_t>(n.occluder)]++);
+            occ[k] = n.occluded, ev[k] = n.ev;
+        }
     offset_.assign(ncells + 1, 0);
-    for (std::size_t k = 0; k < items.size(); ++k) {
-        if (k > 0 && items[k].occluder == items[k - 1].occluder && items[k].occluded == items[k - 1].occluded)
-            continue;
-        ++offset_[static_cast<std::size_t>(items[k].occluder) + 1];
-        occluded_.push_back(items[k].occluded);
-        evidence_.push_back(items[k].ev);
+    occluded_.reserve(total), evidence_.reserve(total);
+    std::vector<std::size_t> idx;
+    for (std::size_t c = 0; c < ncells; ++c) {
+        auto b = static_cast<std::size_t>(count[c]), e = static_cast<std::size_t>(count[c + 1]);
+        idx.resize(e - b);
+        for (std::size_t k = b; k < e; ++k) idx[k - b] = k;
+        std::stable_sort(idx.begin(), idx.end(), [&](std::size_t x, std::size_t y) { return occ[x] < occ[y]; });
+        for (std::size_t k = 0; k < idx.size(); ++k) {
+            if (k > 0 && occ[idx[k]] == occ[idx[k - 1]]) continue;
+            occluded_.push_back(occ[idx[k]]);
+            evidence_.push_back(ev[idx[k]]);
+        }
+        offset_[c + 1] = static_cast<int64_t>(occluded_.size());
     }
-    for (std::size_t c = 0; c < ncells; ++c) offset_[c + 1] += offset_[c];
 }
 
 std::size_t PnGraph::memory_bytes() const {

@@ -52,16 +52,18 @@ namespace {
 // pixel rectangle each, ordered by the depth of their centroid, nearest first.
 struct ExteriorPass {
     std::vector<PixFace> faces;
-    std::vector<PixelRect> rects;
     std::vector<int32_t> order;
     PixelRect covered;
 };
 
-// A cheap conservative rectangle: the projected vertices, padded, when all three lie safely in
-// front of the eye (or always, orthographic); the whole screen when the triangle nears the eye
-// plane (TriangleScan clips exactly per tile); empty when safely behind it.
-PixelRect cheap_rect(const Camera& cam, const Vec3& a, const Vec3& b, const Vec3& c) {
+// A cheap conservative rectangle: the projected vertices when all three lie safely in front of
+// the eye (or always, orthographic), widened far beyond the projection's rounding (relative
+// 1e-15 of the coordinates: we widen by 1e-6 pixel-relative); `exact` false and the whole
+// screen when the triangle nears the eye plane (TriangleScan then clips per tile in the image
+// plane); empty when safely behind it.
+PixelRect cheap_rect(const Camera& cam, const Vec3& a, const Vec3& b, const Vec3& c, bool& exact) {
     const PixelRect screen{0, 0, cam.width() - 1, cam.height() - 1};
+    exact = false;
     if (cam.perspective()) {
         int front = 0, behind = 0;
         for (const Vec3* p : {&a, &b, &c}) {
@@ -76,9 +78,11 @@ PixelRect cheap_rect(const Camera& cam, const Vec3& a, const Vec3& b, const Vec3
         Vec2 q = cam.project(*p);
         x0 = std::fmin(x0, q.x), x1 = std::fmax(x1, q.x), y0 = std::fmin(y0, q.y), y1 = std::fmax(y1, q.y);
     }
-    if (!(x1 - x0 < 1e9 && y1 - y0 < 1e9)) return screen;  // also NaN
-    auto lo = [](double v) { return static_cast<int>(std::max(-1.0, std::floor(v - 0.5) - 1)); };
-    auto hi = [](double v) { return static_cast<int>(std::min(1e9, std::ceil(v - 0.5) + 1)); };
+    if (!(x1 - x0 < 1e8 && y1 - y0 < 1e8 && std::fabs(x0) < 1e8 && std::fabs(y0) < 1e8)) return screen;
+    // Pixel i's centre is at i + 0.5: centres in [x0, x1] are i in [x0 - 0.5, x1 - 0.5].
+    auto lo = [](double v) { return static_cast<int>(std::ceil(v - 0.5 - 1e-6 * (1 + std::fabs(v)))); };
+    auto hi = [](double v) { return static_cast<int>(std::floor(v - 0.5 + 1e-6 * (1 + std::fabs(v)))); };
+    exact = true;
     return PixelRect{lo(x0), lo(y0), hi(x1), hi(y1)}.intersect(screen);
 }
 
@@ -89,17 +93,17 @@ ExteriorPass exterior_pass(const Topology& topo, const FacePlanes& planes, const
     const auto& pts = topo.mesh().points;
     FacingTest facing(cam, planes.reference());
     std::vector<float> keys;
-    pass.faces.reserve(ext.size()), pass.rects.reserve(ext.size()), keys.reserve(ext.size());
+    pass.faces.reserve(ext.size()), keys.reserve(ext.size());
     for (std::size_t k = 0; k < ext.size(); ++k) {
         const ExteriorTri& t = ext[k];
         const Vec3 &a = pts[static_cast<std::size_t>(t.v[0])], &b = pts[static_cast<std::size_t>(t.v[1])],
                    &c = pts[static_cast<std::size_t>(t.v[2])];
         Sign s = facing(planes.exterior()[k], a, b, c, ctx);
         if (s == Sign::zero) continue;
-        PixelRect r = cheap_rect(cam, a, b, c);
+        bool exact_rect;
+        PixelRect r = cheap_rect(cam, a, b, c, exact_rect);
         if (r.empty()) continue;
-        pass.faces.push_back({a, b, c, t.cell, static_cast<int32_t>(k), s});
-        pass.rects.push_back(r);
+        pass.faces.push_back({a, b, c, t.cell, static_cast<int32_t>(k), s, r, exact_rect});
         pass.covered.extend(r);
         keys.push_back(static_cast<float>(cam.depth((a + b + c) / 3.0)));
     }
@@ -132,12 +136,12 @@ AbufferOut run_abuffer(const Topology& topo, const PixelGrid& grid, const Exteri
             for (int x = (r.x0 - cov.x0) / T; x <= (r.x1 - cov.x0) / T; ++x)
                 fn(static_cast<std::size_t>(y) * static_cast<std::size_t>(tx) + static_cast<std::size_t>(x));
     };
-    for (int32_t f : pass.order) for_tiles(pass.rects[static_cast<std::size_t>(f)], [&](std::size_t t) { ++bin_off[t + 1]; });
+    for (int32_t f : pass.order) for_tiles(pass.faces[static_cast<std::size_t>(f)].rect, [&](std::size_t t) { ++bin_off[t + 1]; });
     for (std::size_t t = 0; t < ntiles; ++t) bin_off[t + 1] += bin_off[t];
     std::vector<int32_t> bins(static_cast<std::size_t>(bin_off.back()));
     std::vector<int64_t> fill(bin_off.begin(), bin_off.end() - 1);
     for (int32_t f : pass.order)
-        for_tiles(pass.rects[static_cast<std::size_t>(f)], [&](std::size_t t) { bins[static_cast<std::size_t>(fill[t]++)] = f; });
+        for_tiles(pass.faces[static_cast<std::size_t>(f)].rect, [&](std::size_t t) { bins[static_cast<std::size_t>(fill[t]++)] = f; });
     const unsigned nthreads = std::max(1u, std::min<unsigned>(opt.threads, static_cast<unsigned>(ntiles)));
     std::vector<PnCollector> pn(nthreads, PnCollector(topo.num_cells()));
     std::vector<PixStats> stats(nthreads);
@@ -204,7 +208,7 @@ SortResult SxmpvoSorter::sort(const Camera& cam, const SortOptions& opt) const {
         st.head_insertions = ab.pix.head_insertions, st.pn_pairs = ab.pix.pairs;
         st.pn_relations = static_cast<int64_t>(pn.relations());
         ctx.stats += ab.exact;
-        bytes += pass.faces.capacity() * sizeof(PixFace) + pass.rects.capacity() * sizeof(PixelRect) +
+        bytes += pass.faces.capacity() * sizeof(PixFace) +
                  pass.order.capacity() * sizeof(int32_t) + ab.bytes + grid.width() * sizeof(Vec3) +
                  grid.height() * sizeof(Vec3);
         st.times.abuffer = clock.lap();
