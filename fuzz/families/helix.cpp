@@ -56,7 +56,9 @@ HelixParams from_values(const ParamValues& v, uint64_t seed) {
     return p;
 }
 
-[[noreturn]] void fail(const std::string& what) { throw UsageError(std::string(kName) + ": " + what); }
+[[noreturn]] void fail(const std::string& what) {
+    throw UsageError(std::string(kName) + ": " + what);
+}
 
 std::string num(double v) { return format_number(v); }
 

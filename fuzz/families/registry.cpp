@@ -27,7 +27,8 @@ std::vector<std::string> family_names() {
 }
 
 std::string family_help(const FamilyInfo& family) {
-    std::string s = "usage: visorder gen " + family.name + " --seed N [--PARAM VALUE ...] --out MESH\n\n";
+    std::string s = "usage: visorder gen " + family.name +
+                    " --seed N [--PARAM VALUE ...] --out MESH\n\n";
     s += family.description + "\n\nThe seed changes: " + family.seed_effect + ".\n\nParameters:\n";
     for (const ParamSpec& p : family.params) s += param_help(p) + "\n";
     return s;

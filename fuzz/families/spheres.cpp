@@ -47,7 +47,9 @@ SpheresParams from_values(const ParamValues& v, uint64_t seed) {
     p.latitudes = static_cast<int>(v.integer("latitudes"));
     p.layers = static_cast<int>(v.integer("layers"));
     const std::string& inv = v.choice("inverted");
-    p.inverted = inv == "none" ? Inverted::none : inv == "all" ? Inverted::all : Inverted::alternate;
+    p.inverted = inv == "none"  ? Inverted::none
+                 : inv == "all" ? Inverted::all
+                                : Inverted::alternate;
     p.seed = seed;
     return p;
 }
@@ -56,7 +58,9 @@ SpheresParams from_values(const ParamValues& v, uint64_t seed) {
 // longitude's cosine or sine (22 bits), z has 14 bits; shell scales (2 + k)/2 add 7 bits, so
 // every coordinate is an exact multiple of 2^-37 below 2^6, and adding dyadic offsets (multiples
 // of 1/8 below 2^10) is exact too. Exact points make each trapezoid exactly planar.
-double quantize(double x, int bits) { return std::ldexp(std::nearbyint(std::ldexp(x, bits)), -bits); }
+double quantize(double x, int bits) {
+    return std::ldexp(std::nearbyint(std::ldexp(x, bits)), -bits);
+}
 
 double shell_scale(int k) { return 1 + 0.5 * k; }
 

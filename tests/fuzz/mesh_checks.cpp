@@ -96,7 +96,8 @@ FaceReport analyse_faces(const Mesh& m, const std::vector<int8_t>* signs) {
         auto ids = m.cell(c);
         for (int f = 0; f < t.face_count; ++f, ++next) {
             FaceRecord& r = recs[next];
-            r.key = {-1, -1, -1, -1}, r.cell = static_cast<int32_t>(c), r.face = static_cast<int8_t>(f);
+            r.key = {-1, -1, -1, -1};
+            r.cell = static_cast<int32_t>(c), r.face = static_cast<int8_t>(f);
             for (int k = 0; k < t.face_size[f]; ++k) r.key[k] = ids[t.face[f][k]];
             std::sort(r.key.data(), r.key.data() + t.face_size[f]);
         }
