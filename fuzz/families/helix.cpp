@@ -80,10 +80,13 @@ void check_geometry(const HelixParams& p, int segments) {
              num(p.inner_radius));
     if (!(p.inner_radius + p.tube_radius < (p.outer_radius - p.tube_radius) * det_cos(kPi / S)))
         fail("the tubes could touch: need inner-radius + tube-radius < (outer-radius - "
-             "tube-radius) cos(pi / segments), with segments = " + std::to_string(segments));
+             "tube-radius) cos(pi / segments), but " + num(p.inner_radius) + " + " +
+             num(p.tube_radius) + " >= (" + num(p.outer_radius) + " - " + num(p.tube_radius) +
+             ") cos(pi / " + std::to_string(segments) + ")");
     if (!(p.pitch * (1 - 1 / S) > 2 * p.tube_radius))
-        fail("successive turns could touch: need pitch (1 - 1 / segments) > 2 tube-radius, with "
-             "segments = " + std::to_string(segments));
+        fail("successive turns could touch: need pitch (1 - 1 / segments) > 2 tube-radius, but "
+             "pitch = " + num(p.pitch) + ", tube-radius = " + num(p.tube_radius) +
+             ", segments = " + std::to_string(segments));
 }
 
 struct TubeFrame {

@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <sstream>
 
 #include "core/check.h"
 #include "core/error.h"
@@ -10,13 +9,10 @@
 namespace vo::families {
 
 std::string format_number(double v) {
-    for (int digits = 1; digits <= 17; ++digits) {
-        std::ostringstream s;
-        s.precision(digits);
-        s << v;
-        if (std::stod(s.str()) == v || digits == 17) return s.str();
-    }
-    return {};
+    char buf[64];
+    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);  // shortest round trip
+    VO_CHECK(ec == std::errc());
+    return std::string(buf, end);
 }
 
 namespace {

@@ -57,7 +57,7 @@ ParamValues parse_params(const std::string& family, const std::vector<ParamSpec>
 void check_params(const std::string& family, const std::vector<ParamSpec>& specs,
                   const ParamValues& values);
 
-// A double as the shortest decimal text that reads back to it (up to 17 digits): "0.5", "1e+06".
+// A double as the shortest decimal text that reads back to it: "0.5", "360", "1e+06".
 std::string format_number(double v);
 
 // The usage message of one parameter for --help: "  --nx INT  ... (default 10; ...)".

@@ -8,6 +8,12 @@
 // point scalar ("scalar") and passes Mesh::validate(); it is conforming (no face shared by more
 // than two cells), its boundary is closed, no two cells overlap and no cell has zero volume
 // unless a parameter asks for it.
+//
+// Contract: generators are constructions, not predicates. Coordinates are doubles computed with
+// IEEE-exact steps only (+, -, *, /, sqrt, the portable rng.h and detmath.h), hence
+// bit-identical everywhere; they are exact dyadic values for sticks, spheres and unrotated,
+// unjittered slabs with a power-of-two scale, rounded otherwise. The properties above are
+// checked exactly by the tests (tests/fuzz), not at generation time.
 #include <cstdint>
 #include <map>
 #include <string>

@@ -147,6 +147,8 @@ TEST(Params, RangeTextIsReadable) {
     EXPECT_EQ(choice.range_text(), "one of hex, tet");
     EXPECT_EQ(format_number(0.1), "0.1");
     EXPECT_EQ(format_number(0.09), "0.09");
+    EXPECT_EQ(format_number(360), "360");
+    EXPECT_EQ(format_number(-1e9), "-1e+09");
 }
 
 TEST(Registry, UnknownFamilyAndParameterAreUsageErrors) {
