@@ -1,0 +1,60 @@
+// read_mesh: the file-level entry point. Reads whole files after checking their size against
+// Limits::max_bytes, and dispatches on the extension.
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+#include "core/error.h"
+#include "mesh/io/mesh_io.h"
+#include "mesh/io/scanner.h"
+
+namespace vo {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_file(const std::string& path, uint64_t max_bytes) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (ec || !fs::exists(st)) throw InputError(path, "", "cannot open: no such file");
+    if (!fs::is_regular_file(st)) throw InputError(path, "", "cannot read: not a regular file");
+    const uintmax_t size = fs::file_size(path, ec);
+    if (ec) throw InputError(path, "", "cannot read its size: " + ec.message());
+    if (size > max_bytes) {
+        throw InputError(path, "", "file of " + std::to_string(size) +
+                                       " bytes is above the limit of " +
+                                       std::to_string(max_bytes) + " bytes (Limits::max_bytes)");
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, "", "cannot open for reading");
+    std::string bytes(static_cast<std::size_t>(size), '\0');
+    in.read(bytes.data(), static_cast<std::streamsize>(size));
+    if (static_cast<uintmax_t>(in.gcount()) != size) throw InputError(path, "", "read failed");
+    return bytes;
+}
+
+}  // namespace
+
+Mesh read_mesh(const std::string& path, const ReadOptions& options) {
+    const std::string ext = io::lower(fs::path(path).extension().string());
+    const uint64_t max_bytes = options.limits.max_bytes;
+    Mesh mesh;
+    if (ext == ".vtk") {
+        mesh = read_vtk(read_file(path, max_bytes), path, options);
+    } else if (ext == ".inp") {
+        mesh = read_ucd(read_file(path, max_bytes), path, options);
+    } else if (ext == ".node" || ext == ".ele") {
+        const std::string base = fs::path(path).replace_extension("").string();
+        const std::string node = read_file(base + ".node", max_bytes);
+        const std::string ele = read_file(base + ".ele", max_bytes - node.size());
+        mesh = read_tetgen(node, ele, base, options);
+    } else {
+        throw InputError(path, "", "unknown mesh file extension " + io::quoted(ext) +
+                                       " (.vtk, .inp, .node/.ele are read)");
+    }
+    mesh.source = path;
+    return mesh;
+}
+
+}  // namespace vo
