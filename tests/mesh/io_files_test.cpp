@@ -1,12 +1,11 @@
 // read_mesh on files: dispatch by extension, the size limit, missing files; the shared real data
 // sets (skipped when ../shared/data is absent) and the committed meshes in meshes/.
-#include <gtest/gtest.h>
+#include "io_test_util.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-
-#include "io_test_util.h"
+#include <gtest/gtest.h>
 
 namespace vo {
 namespace {
@@ -78,7 +77,7 @@ TEST(IoFiles, Spx) {
                             [](CellType t) { return t == CellType::tetra; }));
     EXPECT_EQ(m.scalar_name, "density");
     EXPECT_EQ(range(m.point_scalars), (std::pair<double, double>{0.2, 1.0}));
-    auto c = m.cell(0);  // file cell 1: nodes 1 1 2 21 (degenerate)
+    auto c = m.cell(0); // file cell 1: nodes 1 1 2 21 (degenerate)
     EXPECT_EQ(std::vector<int32_t>(c.begin(), c.end()), (std::vector<int32_t>{0, 0, 1, 20}));
     EXPECT_EQ(m.points[0], (Vec3{6.088290, 1.795840, -7.239560}));
     EXPECT_TRUE(m.file_cell_ids.empty());
@@ -98,7 +97,7 @@ TEST(IoFiles, Bridge3d) {
     EXPECT_TRUE(std::all_of(m.cell_types.begin(), m.cell_types.end(),
                             [](CellType t) { return t == CellType::hexahedron; }));
     ASSERT_EQ(m.notices.size(), 1u);
-    EXPECT_EQ(m.scalar_name, "node_groups");  // the first point FIELD array
+    EXPECT_EQ(m.scalar_name, "node_groups"); // the first point FIELD array
     ReadOptions o;
     o.scalar = "mat_id";
     Mesh by_mat = read_mesh(shared_data("bridge3d.vtk"), o);
@@ -150,5 +149,5 @@ TEST(IoFiles, CommittedMeshes) {
     EXPECT_EQ(tet.num_cells(), 6u);
 }
 
-}  // namespace
-}  // namespace vo
+} // namespace
+} // namespace vo

@@ -1,13 +1,12 @@
 // The BINARY writer and the readers agree bit for bit: seeded random meshes (random finite bit
 // patterns as coordinates and scalars, every cell type) survive vtk_bytes -> read_vtk; extra
 // arrays, encoded names, the atomic file write.
-#include <gtest/gtest.h>
+#include "io_test_util.h"
 
 #include <bit>
 #include <filesystem>
+#include <gtest/gtest.h>
 #include <random>
-
-#include "io_test_util.h"
 
 namespace vo {
 namespace {
@@ -41,13 +40,15 @@ void expect_bitwise_equal(const Mesh& a, const Mesh& b) {
     ASSERT_EQ(a.num_points(), b.num_points());
     for (std::size_t i = 0; i < a.num_points(); ++i)
         for (int k = 0; k < 3; ++k)
-            ASSERT_EQ(std::bit_cast<uint64_t>(a.points[i][k]), std::bit_cast<uint64_t>(b.points[i][k]));
+            ASSERT_EQ(std::bit_cast<uint64_t>(a.points[i][k]),
+                      std::bit_cast<uint64_t>(b.points[i][k]));
     EXPECT_EQ(a.cell_types, b.cell_types);
     EXPECT_EQ(a.offsets, b.offsets);
     EXPECT_EQ(a.connectivity, b.connectivity);
     ASSERT_EQ(a.point_scalars.size(), b.point_scalars.size());
     for (std::size_t i = 0; i < a.point_scalars.size(); ++i)
-        ASSERT_EQ(std::bit_cast<uint64_t>(a.point_scalars[i]), std::bit_cast<uint64_t>(b.point_scalars[i]));
+        ASSERT_EQ(std::bit_cast<uint64_t>(a.point_scalars[i]),
+                  std::bit_cast<uint64_t>(b.point_scalars[i]));
     EXPECT_EQ(a.scalar_name, b.scalar_name);
 }
 
@@ -72,7 +73,7 @@ TEST(IoRoundTrip, NegativeZeroAndExtremes) {
     m.add_cell(CellType::tetra, {0, 1, 2, 3});
     m.point_scalars = {-0.0, 1e308, -1e-308, 0.7};
     Mesh back = read_vtk(vtk_bytes(m), "rt.vtk");
-    EXPECT_EQ(back.scalar_name, "scalar");  // the name written for an unnamed field
+    EXPECT_EQ(back.scalar_name, "scalar"); // the name written for an unnamed field
     back.scalar_name.clear();
     expect_bitwise_equal(m, back);
 }
@@ -112,7 +113,8 @@ TEST(IoRoundTrip, WrongArrayLengthsAreRejected) {
     m.source = "m.vtk";
     VtkWriteOptions o;
     o.cell_data = {{"c", {1, 2}}};
-    testing::expect_input_error([&] { vtk_bytes(m, o); }, "cell array 'c'", "has 2 values, expected 3");
+    testing::expect_input_error([&] { vtk_bytes(m, o); }, "cell array 'c'",
+                                "has 2 values, expected 3");
     o.cell_data.clear();
     o.point_data = {{"", std::vector<double>(6, 0.0)}};
     testing::expect_input_error([&] { vtk_bytes(m, o); }, "point array", "has no name");
@@ -124,7 +126,7 @@ TEST(IoRoundTrip, WriteVtkIsAtomicAndReadable) {
     Mesh m = random_mesh(7, 30, 20);
     const std::string path = (dir / "out.vtk").string();
     write_vtk(m, path);
-    write_vtk(m, path);  // overwriting works too
+    write_vtk(m, path); // overwriting works too
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
     EXPECT_EQ(names, (std::vector<std::string>{"out.vtk"}));
@@ -136,5 +138,5 @@ TEST(IoRoundTrip, WriteVtkIsAtomicAndReadable) {
     fs::remove_all(dir);
 }
 
-}  // namespace
-}  // namespace vo
+} // namespace
+} // namespace vo

@@ -1,17 +1,16 @@
 #pragma once
 // Helpers for the mesh reader tests: InputError assertions, a builder for big-endian binary VTK
 // fixtures, paths of the shared data sets.
-#include <gtest/gtest.h>
+#include "core/error.h"
+#include "mesh/io/mesh_io.h"
 
 #include <bit>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <gtest/gtest.h>
 #include <string>
-
-#include "core/error.h"
-#include "mesh/io/mesh_io.h"
 
 namespace vo::testing {
 
@@ -83,4 +82,4 @@ inline std::string one_tet_ascii(const std::string& version = "4.2") {
            "CELL_TYPES 1\n10\n";
 }
 
-}  // namespace vo::testing
+} // namespace vo::testing

@@ -1,8 +1,8 @@
 // AVS UCD reader: node labels, every cell type (pyramid apex moved last), data sections, the
 // field choice, and each kind of bad input.
-#include <gtest/gtest.h>
-
 #include "io_test_util.h"
+
+#include <gtest/gtest.h>
 
 namespace vo {
 namespace {
@@ -46,12 +46,12 @@ TEST(IoUcd, ReadsEveryCellTypeWithLabels) {
     EXPECT_EQ(m.file_cell_ids, (std::vector<int64_t>{0, 1, 3, 4}));
     EXPECT_EQ(m.file_cell_count, 5);
     EXPECT_EQ(m.skipped_by_vtk_type, (std::map<int, int64_t>{{5, 1}}));
-    auto pyr = m.cell(1);  // UCD apex 40 first -> VTK base 10 20 50 30, apex 40 last
+    auto pyr = m.cell(1); // UCD apex 40 first -> VTK base 10 20 50 30, apex 40 last
     EXPECT_EQ(std::vector<int32_t>(pyr.begin(), pyr.end()), (std::vector<int32_t>{0, 1, 4, 2, 3}));
     auto hex = m.cell(3);
     EXPECT_EQ(std::vector<int32_t>(hex.begin(), hex.end()),
               (std::vector<int32_t>{0, 1, 4, 2, 3, 7, 5, 6}));
-    EXPECT_EQ(m.scalar_name, "temp");  // velocity has 3 components
+    EXPECT_EQ(m.scalar_name, "temp"); // velocity has 3 components
     EXPECT_EQ(m.point_scalars[0], 1.5);
     EXPECT_EQ(m.point_scalars[8], 9.5);
 }
@@ -61,8 +61,8 @@ TEST(IoUcd, NamedCellScalarIsSpread) {
     o.scalar = "mat";
     Mesh m = read_ucd(kUcd, "t.inp", o);
     EXPECT_EQ(m.scalar_note, "cell scalar 'mat' averaged to points");
-    EXPECT_EQ(m.point_scalars[0], 2.0);  // the skipped triangle's 100 does not count
-    EXPECT_EQ(m.point_scalars[8], 2.0);  // used by no volume cell: the mean over the cells
+    EXPECT_EQ(m.point_scalars[0], 2.0); // the skipped triangle's 100 does not count
+    EXPECT_EQ(m.point_scalars[8], 2.0); // used by no volume cell: the mean over the cells
     o.scalar = "velocity";
     expect_ucd_error(kUcd, "line 19", "array 'velocity' has 3 components", o);
 }
@@ -84,9 +84,11 @@ TEST(IoUcd, ArbitraryNodeLabels) {
 
 TEST(IoUcdBad, Header) {
     expect_ucd_error("# only a comment\n", "line 2", "unexpected end of file: missing the header");
-    expect_ucd_error(with(kUcd, "9 5 4 1 0", "9 5 4 1"), "line 3", "the header must hold 5 numbers");
+    expect_ucd_error(with(kUcd, "9 5 4 1 0", "9 5 4 1"), "line 3",
+                     "the header must hold 5 numbers");
     expect_ucd_error(with(kUcd, "9 5 4 1 0", "9 -5 4 1 0"), "line 3", "cell count -5 is negative");
-    expect_ucd_error(with(kUcd, "9 5 4 1 0", "9 5 x 1 0"), "line 3", "malformed point data size 'x'");
+    expect_ucd_error(with(kUcd, "9 5 4 1 0", "9 5 x 1 0"), "line 3",
+                     "malformed point data size 'x'");
     expect_ucd_error(with(kUcd, "9 5 4 1 0", "9000 5 4 1 0"), "line 3", "9000 nodes declared");
     expect_ucd_error(with(kUcd, "9 5 4 1 0", "99999999999 5 4 1 0"), "line 3",
                      "point count 99999999999 is above the limit");
@@ -103,7 +105,8 @@ TEST(IoUcdBad, Nodes) {
 }
 
 TEST(IoUcdBad, Cells) {
-    expect_ucd_error(with(kUcd, "1 1 tet", "1 1 tetra"), "line 13", "unknown UCD cell type 'tetra'");
+    expect_ucd_error(with(kUcd, "1 1 tet", "1 1 tetra"), "line 13",
+                     "unknown UCD cell type 'tetra'");
     expect_ucd_error(with(kUcd, "tet 10 20 30 40", "tet 10 20 30 99"), "line 13",
                      "node id 99 is not defined (cell 0)");
     expect_ucd_error(with(kUcd, "tet 10 20 30 40", "tet 10 20 30"), "line 13",
@@ -123,9 +126,10 @@ TEST(IoUcdBad, DataSections) {
                      "non-finite value of 'temp'");
     expect_ucd_error(with(kUcd, "20 0 0 0 2.5", "20 0 0 0"), "line 22",
                      "a data line holds an id and 4 values");
-    expect_ucd_error(with(kUcd, "20 0 0 0 2.5", "20 0 0 0 2,5"), "line 22", "malformed value '2,5'");
+    expect_ucd_error(with(kUcd, "20 0 0 0 2.5", "20 0 0 0 2,5"), "line 22",
+                     "malformed value '2,5'");
     expect_ucd_error(kUcd + "6 2\n", "line 37", "unexpected content after the last section");
 }
 
-}  // namespace
-}  // namespace vo
+} // namespace
+} // namespace vo

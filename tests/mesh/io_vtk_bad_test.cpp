@@ -1,11 +1,10 @@
 // VTK legacy reader on bad input: every case throws an InputError naming the line, byte or cell
 // and what is wrong.
-#include <gtest/gtest.h>
+#include "io_test_util.h"
 
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
-
-#include "io_test_util.h"
 
 namespace vo {
 namespace {
@@ -38,7 +37,8 @@ TEST(IoVtkBad, Header) {
 }
 
 TEST(IoVtkBad, TruncatedFiles) {
-    expect_vtk_error(upto(kTet, "0 1 0"), "line 5", "12 point coordinates declared, but only 13 bytes remain");
+    expect_vtk_error(upto(kTet, "0 1 0"), "line 5",
+                     "12 point coordinates declared, but only 13 bytes remain");
     expect_vtk_error(upto(kTet, " 2 3\nCELL_TYPES"), "line 10", "5 CELLS values declared");
     expect_vtk_error(upto(kTet, " 3\nCELL_TYPES") + "      \n", "line 12",
                      "unexpected end of file: missing CELLS");
@@ -69,7 +69,8 @@ TEST(IoVtkBad, Counts) {
                      "CELL_TYPES count 2 differs from the 1 cells of CELLS");
     expect_vtk_error(kTet + "POINT_DATA 5\n", "line 14",
                      "POINT_DATA count 5 differs from the 4 points");
-    expect_vtk_error(kTet + "CELL_DATA 0\n", "line 14", "CELL_DATA count 0 differs from the 1 cells");
+    expect_vtk_error(kTet + "CELL_DATA 0\n", "line 14",
+                     "CELL_DATA count 0 differs from the 1 cells");
 }
 
 TEST(IoVtkBad, Limits) {
@@ -78,7 +79,8 @@ TEST(IoVtkBad, Limits) {
     expect_vtk_error(kTet, "line 5", "POINTS would need 96 bytes: above the limit of 50 bytes", o);
     o = {};
     o.limits.max_cells = 0;
-    expect_vtk_error(kTet, "line 10", "cell count 1 is above the limit of 0 (Limits::max_cells)", o);
+    expect_vtk_error(kTet, "line 10", "cell count 1 is above the limit of 0 (Limits::max_cells)",
+                     o);
     o = {};
     o.limits.max_points = 3;
     expect_vtk_error(kTet, "line 5", "point count 4 is above the limit of 3", o);
@@ -89,7 +91,8 @@ TEST(IoVtkBad, NonFiniteAndMalformedNumbers) {
     expect_vtk_error(with(kTet, "0 0 1\n", "0 0 -inf\n"), "line 9", "point 3: non-finite");
     expect_vtk_error(with(kTet, "1 0 0", "1 0 0x"), "line 7", "malformed point coordinate '0x'");
     expect_vtk_error(with(kTet, "1 0 0", "1 0 1e999"), "line 7", "malformed point coordinate");
-    expect_vtk_error(with(kTet, "CELLS 1 5", "CELLS 1 five"), "line 10", "malformed CELLS size 'five'");
+    expect_vtk_error(with(kTet, "CELLS 1 5", "CELLS 1 five"), "line 10",
+                     "malformed CELLS size 'five'");
     expect_vtk_error(with(kTet, "4 0 1 2 3", "4 0 1.5 2 3"), "line 11", "malformed CELLS '1.5'");
     expect_vtk_error(kTet + "POINT_DATA 4\nSCALARS s double\n1 2 nan 4\n", "line 16",
                      "point 2: non-finite value of 's'");
@@ -138,7 +141,8 @@ const std::string kV5 = "# vtk DataFile Version 5.1\nt\nASCII\nDATASET UNSTRUCTU
 
 TEST(IoVtkBad, Version5Layout) {
     EXPECT_EQ(read_vtk(kV5, "t").num_cells(), 2u);
-    expect_vtk_error(with(kV5, "0 4 8", "0 4 3"), "cell 1", "offset 3 is below the previous offset 4");
+    expect_vtk_error(with(kV5, "0 4 8", "0 4 3"), "cell 1",
+                     "offset 3 is below the previous offset 4");
     expect_vtk_error(with(kV5, "0 4 8", "1 4 8"), "line 9", "the first offset must be 0, found 1");
     expect_vtk_error(with(kV5, "0 4 8", "0 4 9"), "cell 1",
                      "offset 9 is beyond the connectivity size 8");
@@ -200,5 +204,5 @@ TEST(IoVtkBad, BinaryUnsignedOffsetOutOfRange) {
     expect_vtk_error(b.s, "byte " + std::to_string(at + 8), "value out of range");
 }
 
-}  // namespace
-}  // namespace vo
+} // namespace
+} // namespace vo

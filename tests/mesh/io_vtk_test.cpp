@@ -1,12 +1,11 @@
 // VTK legacy reader on well-formed input: the four layouts (ASCII/BINARY x classic/5.1) of one
 // mixed mesh, skipped cells and file ids, voxels, attributes and FIELD arrays, METADATA, the
 // choice of the rendered field.
-#include <gtest/gtest.h>
+#include "io_test_util.h"
 
+#include <gtest/gtest.h>
 #include <sstream>
 #include <vector>
-
-#include "io_test_util.h"
 
 namespace vo {
 namespace {
@@ -19,9 +18,8 @@ struct Fixture {
     std::vector<double> xyz = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 2, 0, 0, 3, 0, 0,
                                3, 1, 0, 2, 1, 0, 2, 0, 1, 3, 0, 1, 3, 1, 1, 2, 1, 1};
     std::vector<int64_t> offsets = {0, 4, 6, 14, 17, 23, 28, 36, 37, 41};
-    std::vector<int64_t> conn = {0, 1, 2,  3, 0, 1, 4, 5, 6, 7, 8, 9, 10, 11,
-                                 0, 1, 2,  4, 5, 6, 8, 9, 10, 4, 5, 6, 7, 3,
-                                 4, 5, 7,  6, 8, 9, 11, 10, 3, 0, 1, 2, 3};
+    std::vector<int64_t> conn = {0, 1,  2, 3, 0, 1, 4, 5, 6, 7, 8, 9, 10, 11, 0,  1, 2, 4, 5, 6, 8,
+                                 9, 10, 4, 5, 6, 7, 3, 4, 5, 7, 6, 8, 9,  11, 10, 3, 0, 1, 2, 3};
     std::vector<int32_t> types = {10, 3, 12, 5, 13, 14, 11, 1, 7};
     std::vector<double> scalar = {0.5, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
     std::size_t npoints() const { return xyz.size() / 3; }
@@ -101,26 +99,30 @@ void expect_fixture_mesh(const Mesh& m) {
     ASSERT_EQ(m.num_points(), 12u);
     EXPECT_EQ(m.points[7], (Vec3{2, 1, 0}));
     ASSERT_EQ(m.num_cells(), 5u);
-    EXPECT_EQ(m.cell_types, (std::vector<CellType>{CellType::tetra, CellType::hexahedron,
-                                                   CellType::wedge, CellType::pyramid,
-                                                   CellType::hexahedron}));
+    EXPECT_EQ(m.cell_types,
+              (std::vector<CellType>{CellType::tetra, CellType::hexahedron, CellType::wedge,
+                                     CellType::pyramid, CellType::hexahedron}));
     EXPECT_EQ(m.file_cell_ids, (std::vector<int64_t>{0, 2, 4, 5, 6}));
     EXPECT_EQ(m.file_cell_count, 9);
     EXPECT_EQ(m.skipped_by_vtk_type, (std::map<int, int64_t>{{1, 1}, {3, 1}, {5, 1}, {7, 1}}));
     EXPECT_EQ(m.skipped_cells(), 4);
     auto pyr = m.cell(3);
     EXPECT_EQ(std::vector<int32_t>(pyr.begin(), pyr.end()), (std::vector<int32_t>{4, 5, 6, 7, 3}));
-    auto voxel = m.cell(4);  // voxel 4 5 7 6 8 9 11 10 -> hexahedron 4 5 6 7 8 9 10 11
+    auto voxel = m.cell(4); // voxel 4 5 7 6 8 9 11 10 -> hexahedron 4 5 6 7 8 9 10 11
     EXPECT_EQ(std::vector<int32_t>(voxel.begin(), voxel.end()),
               (std::vector<int32_t>{4, 5, 6, 7, 8, 9, 10, 11}));
     EXPECT_EQ(m.scalar_name, "temp");
     EXPECT_EQ(m.point_scalars, Fixture{}.scalar);
-    EXPECT_EQ(m.notices.size(), 5u);  // four skipped types, one voxel conversion
+    EXPECT_EQ(m.notices.size(), 5u); // four skipped types, one voxel conversion
     EXPECT_EQ(m.source, "t.vtk");
 }
 
-TEST(IoVtk, AsciiClassicLayout) { expect_fixture_mesh(read_vtk(ascii(Fixture{}, false), "t.vtk")); }
-TEST(IoVtk, AsciiVersion5Layout) { expect_fixture_mesh(read_vtk(ascii(Fixture{}, true), "t.vtk")); }
+TEST(IoVtk, AsciiClassicLayout) {
+    expect_fixture_mesh(read_vtk(ascii(Fixture{}, false), "t.vtk"));
+}
+TEST(IoVtk, AsciiVersion5Layout) {
+    expect_fixture_mesh(read_vtk(ascii(Fixture{}, true), "t.vtk"));
+}
 TEST(IoVtk, BinaryClassicLayoutFloatPoints) {
     expect_fixture_mesh(read_vtk(binary(Fixture{}, false, false, true), "t.vtk"));
 }
@@ -150,8 +152,7 @@ TEST(IoVtk, Version2AndCrLfAndLowercaseKeywords) {
     EXPECT_EQ(m.points[3], (Vec3{0, 0, 1}));
 }
 
-const std::string kTetCells =
-    "CELLS 2 10\n4 0 1 2 3\n4 0 1 2 3\nCELL_TYPES 2\n10 10\n";
+const std::string kTetCells = "CELLS 2 10\n4 0 1 2 3\n4 0 1 2 3\nCELL_TYPES 2\n10 10\n";
 std::string tet_header(const std::string& version = "4.2") {
     return "# vtk DataFile Version " + version +
            "\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\n" +
@@ -159,11 +160,10 @@ std::string tet_header(const std::string& version = "4.2") {
 }
 
 TEST(IoVtk, FirstSingleComponentPointArrayIsTheField) {
-    std::string s = tet_header() +
-                    "CELL_DATA 2\nSCALARS mat int 1\nLOOKUP_TABLE default\n1 2\n"
-                    "POINT_DATA 4\nVECTORS v float\n0 0 0 0 0 0 0 0 0 0 0 0\n"
-                    "FIELD FieldData 2\nvel 3 4 double\n0 0 0 0 0 0 0 0 0 0 0 0\n"
-                    "p 1 4 double\n1.5 2.5 3.5 4.5\n";
+    std::string s = tet_header() + "CELL_DATA 2\nSCALARS mat int 1\nLOOKUP_TABLE default\n1 2\n"
+                                   "POINT_DATA 4\nVECTORS v float\n0 0 0 0 0 0 0 0 0 0 0 0\n"
+                                   "FIELD FieldData 2\nvel 3 4 double\n0 0 0 0 0 0 0 0 0 0 0 0\n"
+                                   "p 1 4 double\n1.5 2.5 3.5 4.5\n";
     Mesh m = read_vtk(s, "t.vtk");
     EXPECT_EQ(m.scalar_name, "p");
     EXPECT_EQ(m.point_scalars, (std::vector<double>{1.5, 2.5, 3.5, 4.5}));
@@ -240,7 +240,10 @@ TEST(IoVtk, AttributesToSkipBinaryAndBitArrays) {
         .be<uint8_t>(0xa0)
         .text("\nPOINTS 4 double\n");
     for (double x : {0., 0., 0., 1., 0., 0., 0., 1., 0., 0., 0., 1.}) b.be(x);
-    b.text("\nCELLS 1 5\n").be_all<int32_t>({4, 0, 1, 2, 3}).text("\nCELL_TYPES 1\n").be<int32_t>(10);
+    b.text("\nCELLS 1 5\n")
+        .be_all<int32_t>({4, 0, 1, 2, 3})
+        .text("\nCELL_TYPES 1\n")
+        .be<int32_t>(10);
     b.text("\nPOINT_DATA 4\nCOLOR_SCALARS c 4\n").text(std::string(16, '\x7f'));
     b.text("\nLOOKUP_TABLE lut 1\n").text(std::string(4, '\x01'));
     b.text("\nVECTORS v double\n");
@@ -248,7 +251,7 @@ TEST(IoVtk, AttributesToSkipBinaryAndBitArrays) {
     b.text("\nFIELD FieldData 2\nbits 1 4 bit\n").be<uint8_t>(0x50);
     b.text("\nshorts 1 4 short\n").be_all<int16_t>({-1, 2, -3, 4}).text("\n");
     Mesh m = read_vtk(b.s, "t.vtk");
-    EXPECT_EQ(m.scalar_name, "bits");  // the first single-component point array
+    EXPECT_EQ(m.scalar_name, "bits"); // the first single-component point array
     EXPECT_EQ(m.point_scalars, (std::vector<double>{0, 1, 0, 1}));
     ReadOptions o;
     o.scalar = "shorts";
@@ -296,5 +299,5 @@ TEST(IoVtk, EmptyMeshIsRead) {
     EXPECT_EQ(m.num_points(), 0u);
 }
 
-}  // namespace
-}  // namespace vo
+} // namespace
+} // namespace vo

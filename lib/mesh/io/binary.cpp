@@ -10,19 +10,32 @@ std::optional<VtkType> vtk_type_from_name(std::string_view name) {
         VtkType type;
     };
     static constexpr Entry table[] = {
-        {"bit", VtkType::bit},           {"unsigned_char", VtkType::u8},
-        {"char", VtkType::i8},           {"signed_char", VtkType::i8},
-        {"unsigned_short", VtkType::u16}, {"short", VtkType::i16},
-        {"unsigned_int", VtkType::u32},  {"int", VtkType::i32},
-        {"unsigned_long", VtkType::u64}, {"long", VtkType::i64},
-        {"vtkidtype", VtkType::i32},     {"vtktypeint8", VtkType::i8},
-        {"vtktypeuint8", VtkType::u8},   {"vtktypeint16", VtkType::i16},
-        {"vtktypeuint16", VtkType::u16}, {"vtktypeint32", VtkType::i32},
-        {"vtktypeuint32", VtkType::u32}, {"vtktypeint64", VtkType::i64},
-        {"vtktypeuint64", VtkType::u64}, {"float", VtkType::f32},
-        {"double", VtkType::f64},        {"vtktypefloat32", VtkType::f32},
-        {"vtktypefloat64", VtkType::f64}, {"string", VtkType::string},
-        {"utf8_string", VtkType::string}, {"variant", VtkType::string},
+        {"bit", VtkType::bit},
+        {"unsigned_char", VtkType::u8},
+        {"char", VtkType::i8},
+        {"signed_char", VtkType::i8},
+        {"unsigned_short", VtkType::u16},
+        {"short", VtkType::i16},
+        {"unsigned_int", VtkType::u32},
+        {"int", VtkType::i32},
+        {"unsigned_long", VtkType::u64},
+        {"long", VtkType::i64},
+        {"vtkidtype", VtkType::i32},
+        {"vtktypeint8", VtkType::i8},
+        {"vtktypeuint8", VtkType::u8},
+        {"vtktypeint16", VtkType::i16},
+        {"vtktypeuint16", VtkType::u16},
+        {"vtktypeint32", VtkType::i32},
+        {"vtktypeuint32", VtkType::u32},
+        {"vtktypeint64", VtkType::i64},
+        {"vtktypeuint64", VtkType::u64},
+        {"float", VtkType::f32},
+        {"double", VtkType::f64},
+        {"vtktypefloat32", VtkType::f32},
+        {"vtktypefloat64", VtkType::f64},
+        {"string", VtkType::string},
+        {"utf8_string", VtkType::string},
+        {"variant", VtkType::string},
     };
     for (const Entry& e : table)
         if (iequals(name, e.name)) return e.type;
@@ -32,17 +45,22 @@ std::optional<VtkType> vtk_type_from_name(std::string_view name) {
 std::size_t vtk_type_size(VtkType t) {
     switch (t) {
     case VtkType::u8:
-    case VtkType::i8: return 1;
+    case VtkType::i8:
+        return 1;
     case VtkType::u16:
-    case VtkType::i16: return 2;
+    case VtkType::i16:
+        return 2;
     case VtkType::u32:
     case VtkType::i32:
-    case VtkType::f32: return 4;
+    case VtkType::f32:
+        return 4;
     case VtkType::u64:
     case VtkType::i64:
-    case VtkType::f64: return 8;
+    case VtkType::f64:
+        return 8;
     case VtkType::bit:
-    case VtkType::string: return 0;
+    case VtkType::string:
+        return 0;
     }
     return 0;
 }
@@ -58,7 +76,7 @@ int hex_digit(char c) {
     if (c >= 'A' && c <= 'F') return c - 'A' + 10;
     return -1;
 }
-}  // namespace
+} // namespace
 
 std::string decode_vtk_name(std::string_view s) {
     std::string r;
@@ -92,4 +110,4 @@ std::string encode_vtk_name(std::string_view s) {
     return r;
 }
 
-}  // namespace vo::io
+} // namespace vo::io

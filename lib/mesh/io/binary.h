@@ -18,7 +18,7 @@ enum class VtkType : uint8_t { bit, u8, i8, u16, i16, u32, i32, u64, i64, f32, f
 std::optional<VtkType> vtk_type_from_name(std::string_view name);
 // Bytes per value; 0 for bit and string (not fixed).
 std::size_t vtk_type_size(VtkType t);
-bool vtk_type_is_integer(VtkType t);  // bit counts as an integer type
+bool vtk_type_is_integer(VtkType t); // bit counts as an integer type
 
 template <class T>
 T load_be(const char* p) {
@@ -58,18 +58,39 @@ void append_be(std::string& out, T v) {
 template <class F>
 void with_cpp_type(VtkType t, F&& f) {
     switch (t) {
-    case VtkType::u8: f(uint8_t{}); break;
-    case VtkType::i8: f(int8_t{}); break;
-    case VtkType::u16: f(uint16_t{}); break;
-    case VtkType::i16: f(int16_t{}); break;
-    case VtkType::u32: f(uint32_t{}); break;
-    case VtkType::i32: f(int32_t{}); break;
-    case VtkType::u64: f(uint64_t{}); break;
-    case VtkType::i64: f(int64_t{}); break;
-    case VtkType::f32: f(float{}); break;
-    case VtkType::f64: f(double{}); break;
+    case VtkType::u8:
+        f(uint8_t{});
+        break;
+    case VtkType::i8:
+        f(int8_t{});
+        break;
+    case VtkType::u16:
+        f(uint16_t{});
+        break;
+    case VtkType::i16:
+        f(int16_t{});
+        break;
+    case VtkType::u32:
+        f(uint32_t{});
+        break;
+    case VtkType::i32:
+        f(int32_t{});
+        break;
+    case VtkType::u64:
+        f(uint64_t{});
+        break;
+    case VtkType::i64:
+        f(int64_t{});
+        break;
+    case VtkType::f32:
+        f(float{});
+        break;
+    case VtkType::f64:
+        f(double{});
+        break;
     case VtkType::bit:
-    case VtkType::string: break;
+    case VtkType::string:
+        break;
     }
 }
 
@@ -77,4 +98,4 @@ void with_cpp_type(VtkType t, F&& f) {
 std::string decode_vtk_name(std::string_view encoded);
 std::string encode_vtk_name(std::string_view name);
 
-}  // namespace vo::io
+} // namespace vo::io

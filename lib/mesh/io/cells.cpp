@@ -1,10 +1,10 @@
 #include "mesh/io/cells.h"
 
-#include <algorithm>
-#include <string>
-
 #include "core/check.h"
 #include "mesh/cell_types.h"
+
+#include <algorithm>
+#include <string>
 
 namespace vo::io {
 
@@ -30,8 +30,8 @@ int expected_vertices(const Scanner& at, int64_t k, int32_t t) {
 
 void add_notices(Mesh& mesh, int64_t voxels) {
     for (const auto& [t, n] : mesh.skipped_by_vtk_type) {
-        mesh.notices.push_back("skipped " + std::to_string(n) + " cells of type " +
-                               type_label(t) + ": not volume cells");
+        mesh.notices.push_back("skipped " + std::to_string(n) + " cells of type " + type_label(t) +
+                               ": not volume cells");
     }
     if (voxels > 0) {
         mesh.notices.push_back("converted " + std::to_string(voxels) +
@@ -59,16 +59,16 @@ void check_cell(const Scanner& at, std::size_t k, int32_t t, std::span<const int
     }
 }
 
-}  // namespace
+} // namespace
 
 void assemble_cells(const Scanner& at, RawCells raw, std::span<const int32_t> types, Mesh& mesh) {
     VO_CHECK(types.size() == raw.size());
     const std::size_t ncells = raw.size();
     std::vector<CellType> kept;
     kept.reserve(ncells);
-    std::vector<int64_t> file_ids;  // stays empty (the identity) unless a cell is skipped
+    std::vector<int64_t> file_ids; // stays empty (the identity) unless a cell is skipped
     bool any_skipped = false;
-    std::size_t w = 0;  // write position in raw.conn, never ahead of the read position
+    std::size_t w = 0; // write position in raw.conn, never ahead of the read position
     int64_t voxels = 0;
     for (std::size_t k = 0; k < ncells; ++k) {
         const auto b = static_cast<std::size_t>(raw.offsets[k]);
@@ -93,7 +93,7 @@ void assemble_cells(const Scanner& at, RawCells raw, std::span<const int32_t> ty
         }
         for (std::size_t i = b; i < e; ++i) raw.conn[w++] = raw.conn[i];
         kept.push_back(*vt);
-        raw.offsets[kept.size()] = static_cast<int64_t>(w);  // index <= k + 1: already read
+        raw.offsets[kept.size()] = static_cast<int64_t>(w); // index <= k + 1: already read
         if (any_skipped) file_ids.push_back(static_cast<int64_t>(k));
     }
     raw.conn.resize(w);
@@ -106,4 +106,4 @@ void assemble_cells(const Scanner& at, RawCells raw, std::span<const int32_t> ty
     add_notices(mesh, voxels);
 }
 
-}  // namespace vo::io
+} // namespace vo::io

@@ -3,18 +3,18 @@
 // every file cell as a VTK type number and its point ids; volume cells are kept (voxels
 // reordered into hexahedra), lower-dimensional cells counted and skipped, unknown types and ids
 // out of range rejected with "cell K" (the file's 0-based cell index).
+#include "mesh/io/scanner.h"
+#include "mesh/mesh.h"
+
 #include <cstdint>
 #include <span>
 #include <vector>
 
-#include "mesh/io/scanner.h"
-#include "mesh/mesh.h"
-
 namespace vo::io {
 
 struct RawCells {
-    std::vector<int64_t> offsets{0};  // CSR over the file's cells
-    std::vector<int32_t> conn;        // point ids, each already in [0, INT32_MAX]
+    std::vector<int64_t> offsets{0}; // CSR over the file's cells
+    std::vector<int32_t> conn;       // point ids, each already in [0, INT32_MAX]
     std::size_t size() const { return offsets.size() - 1; }
 };
 
@@ -23,4 +23,4 @@ struct RawCells {
 // must already be in mesh.points. Errors are reported through `at` as "cell K".
 void assemble_cells(const Scanner& at, RawCells raw, std::span<const int32_t> types, Mesh& mesh);
 
-}  // namespace vo::io
+} // namespace vo::io

@@ -45,8 +45,8 @@ void FieldPicker::apply(Mesh& mesh) const {
         std::string list;
         for (const std::string& s : seen_) list += (list.empty() ? "" : ", ") + quoted(s);
         throw InputError(mesh.source, "",
-                         "no point or cell array named " + quoted(wanted_) + " (arrays: " +
-                             (list.empty() ? std::string("none") : list) + ")");
+                         "no point or cell array named " + quoted(wanted_) +
+                             " (arrays: " + (list.empty() ? std::string("none") : list) + ")");
     }
     mesh.point_scalars.clear();
     mesh.scalar_name.clear();
@@ -72,4 +72,4 @@ std::vector<double> spread_cell_values(const Mesh& mesh, std::span<const double>
     return sum;
 }
 
-}  // namespace vo::io
+} // namespace vo::io

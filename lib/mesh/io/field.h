@@ -1,20 +1,20 @@
 #pragma once
 // The rendered field of a mesh file (SPEC §3), chosen while a reader streams through the file's
 // data arrays (internal to lib/mesh/io): only the arrays that can become the field are kept.
+#include "mesh/io/scanner.h"
+#include "mesh/mesh.h"
+
 #include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
-
-#include "mesh/io/scanner.h"
-#include "mesh/mesh.h"
 
 namespace vo::io {
 
 enum class Location { point, cell };
 
 class FieldPicker {
-public:
+  public:
     explicit FieldPicker(std::string wanted) : wanted_(std::move(wanted)) {}
 
     // Records an array of the file; true when its values must be read and passed to keep().
@@ -26,7 +26,7 @@ public:
     // Throws InputError (source = mesh.source) when the wanted array is not in the file.
     void apply(Mesh& mesh) const;
 
-private:
+  private:
     struct Kept {
         bool present = false;
         std::string name;
@@ -44,4 +44,4 @@ private:
 // that they stay inside the field's range. Approximate (floating-point sums in cell order).
 std::vector<double> spread_cell_values(const Mesh& mesh, std::span<const double> per_file_cell);
 
-}  // namespace vo::io
+} // namespace vo::io

@@ -16,17 +16,17 @@
 // averaging over the stored cells using each point (points no volume cell uses get the mean of
 // all stored cells' values). With no
 // candidate the field is constant: point_scalars stays empty and scalar_note says so.
+#include "core/limits.h"
+#include "mesh/mesh.h"
+
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "core/limits.h"
-#include "mesh/mesh.h"
-
 namespace vo {
 
 struct ReadOptions {
-    std::string scalar;  // --scalar NAME; empty: the first point scalar
+    std::string scalar; // --scalar NAME; empty: the first point scalar
     Limits limits;
 };
 
@@ -51,9 +51,9 @@ struct NamedArray {
 };
 
 struct VtkWriteOptions {
-    std::string title;                          // line 2 of the file ("visorder mesh" if empty)
-    std::vector<NamedArray> cell_data;          // one value per stored cell
-    std::vector<NamedArray> point_data;         // one value per point
+    std::string title;                  // line 2 of the file ("visorder mesh" if empty)
+    std::vector<NamedArray> cell_data;  // one value per stored cell
+    std::vector<NamedArray> point_data; // one value per point
 };
 
 // VTK legacy 5.1 BINARY (big-endian): POINTS double, CELLS + OFFSETS/CONNECTIVITY vtktypeint64,
@@ -67,4 +67,4 @@ std::string vtk_bytes(const Mesh& mesh, const VtkWriteOptions& options = {});
 // partially written file never carries the target's name. Failures throw ResourceError.
 void write_vtk(const Mesh& mesh, const std::string& path, const VtkWriteOptions& options = {});
 
-}  // namespace vo
+} // namespace vo

@@ -1,12 +1,12 @@
 // read_mesh: the file-level entry point. Reads whole files after checking their size against
 // Limits::max_bytes, and dispatches on the extension.
-#include <filesystem>
-#include <fstream>
-#include <system_error>
-
 #include "core/error.h"
 #include "mesh/io/mesh_io.h"
 #include "mesh/io/scanner.h"
+
+#include <filesystem>
+#include <fstream>
+#include <system_error>
 
 namespace vo {
 
@@ -22,9 +22,9 @@ std::string read_file(const std::string& path, uint64_t max_bytes) {
     const uintmax_t size = fs::file_size(path, ec);
     if (ec) throw InputError(path, "", "cannot read its size: " + ec.message());
     if (size > max_bytes) {
-        throw InputError(path, "", "file of " + std::to_string(size) +
-                                       " bytes is above the limit of " +
-                                       std::to_string(max_bytes) + " bytes (Limits::max_bytes)");
+        throw InputError(path, "",
+                         "file of " + std::to_string(size) + " bytes is above the limit of " +
+                             std::to_string(max_bytes) + " bytes (Limits::max_bytes)");
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "", "cannot open for reading");
@@ -34,7 +34,7 @@ std::string read_file(const std::string& path, uint64_t max_bytes) {
     return bytes;
 }
 
-}  // namespace
+} // namespace
 
 Mesh read_mesh(const std::string& path, const ReadOptions& options) {
     const std::string ext = io::lower(fs::path(path).extension().string());
@@ -50,11 +50,12 @@ Mesh read_mesh(const std::string& path, const ReadOptions& options) {
         const std::string ele = read_file(base + ".ele", max_bytes - node.size());
         mesh = read_tetgen(node, ele, base, options);
     } else {
-        throw InputError(path, "", "unknown mesh file extension " + io::quoted(ext) +
-                                       " (.vtk, .inp, .node/.ele are read)");
+        throw InputError(path, "",
+                         "unknown mesh file extension " + io::quoted(ext) +
+                             " (.vtk, .inp, .node/.ele are read)");
     }
     mesh.source = path;
     return mesh;
 }
 
-}  // namespace vo
+} // namespace vo

@@ -1,18 +1,22 @@
 #include "mesh/io/scanner.h"
 
+#include "core/error.h"
+
 #include <charconv>
 #include <limits>
-
-#include "core/error.h"
 
 namespace vo::io {
 
 namespace {
 
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-bool is_space(char c) { return c == '\n' || is_blank(c); }
+bool is_blank(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+bool is_space(char c) {
+    return c == '\n' || is_blank(c);
+}
 
-}  // namespace
+} // namespace
 
 uint64_t saturating_mul(uint64_t a, uint64_t b) {
     uint64_t r = 0;
@@ -27,7 +31,9 @@ std::string Scanner::where() const {
     return "line " + std::to_string(mark_line_);
 }
 
-void Scanner::fail(const std::string& what) const { throw InputError(source_, where(), what); }
+void Scanner::fail(const std::string& what) const {
+    throw InputError(source_, where(), what);
+}
 
 void Scanner::fail_at(const std::string& where, const std::string& what) const {
     throw InputError(source_, where, what);
@@ -120,8 +126,8 @@ std::string_view Scanner::take_bytes(std::size_t n, std::string_view what) {
     mark();
     binary_seen_ = true;
     if (n > remaining()) {
-        fail("truncated " + std::string(what) + ": needs " + std::to_string(n) +
-             " bytes, only " + std::to_string(remaining()) + " remain");
+        fail("truncated " + std::string(what) + ": needs " + std::to_string(n) + " bytes, only " +
+             std::to_string(remaining()) + " remain");
     }
     std::string_view b = bytes_.substr(pos_, n);
     pos_ += n;
@@ -242,4 +248,4 @@ std::string_view trim(std::string_view s) {
     return s;
 }
 
-}  // namespace vo::io
+} // namespace vo::io

@@ -6,17 +6,17 @@
 // "line N" while the input is text, "byte B" once a binary block has been read (line numbers
 // mean nothing after binary data). Treats every byte as hostile: no reads past the end, no
 // exceptions other than InputError, no signed overflow.
+#include "core/limits.h"
+
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "core/limits.h"
-
 namespace vo::io {
 
 class Scanner {
-public:
+  public:
     // `comment`: a character that starts a comment running to the end of the line ('\0': none).
     Scanner(std::string_view bytes, const std::string& source, char comment = '\0');
 
@@ -68,7 +68,7 @@ public:
         binary_seen_ = s.binary_seen;
     }
 
-private:
+  private:
     void skip_space();
     void mark() { mark_pos_ = pos_, mark_line_ = line_; }
 
@@ -84,19 +84,19 @@ private:
 
 // Memory a reader may allocate (Limits::max_bytes), charged before each large allocation.
 class ByteBudget {
-public:
+  public:
     explicit ByteBudget(const Limits& limits) : max_(limits.max_bytes) {}
     // Charges `count * each` bytes; fails (at the scanner's location) above the limit.
     void charge(const Scanner& at, uint64_t count, uint64_t each, std::string_view what);
 
-private:
+  private:
     uint64_t used_ = 0, max_;
 };
 
 // Exact parses of a whole token (false on anything else: trailing characters, empty, range).
 bool parse_int(std::string_view token, int64_t& out);
-bool parse_real(std::string_view token, double& out);  // accepts a leading '+', nan, inf
-bool iequals(std::string_view a, std::string_view b);  // ASCII case-insensitive
+bool parse_real(std::string_view token, double& out); // accepts a leading '+', nan, inf
+bool iequals(std::string_view a, std::string_view b); // ASCII case-insensitive
 std::string lower(std::string_view s);
 // A token quoted for a message: at most 40 characters, non-printable bytes as \xNN.
 std::string quoted(std::string_view token);
@@ -106,4 +106,4 @@ std::string_view trim(std::string_view s);
 // a * b, or UINT64_MAX when the product overflows.
 uint64_t saturating_mul(uint64_t a, uint64_t b);
 
-}  // namespace vo::io
+} // namespace vo::io

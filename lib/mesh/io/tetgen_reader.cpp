@@ -3,20 +3,20 @@
 // "ntets nodes_per_tet nattr" then "id v0 v1 v2 v3 [...] [attributes]". Node ids run
 // consecutively from the first one, which is 0 or 1; element vertices use the same base.
 // 10-node (quadratic) tetrahedra list their 4 corners first: those are kept.
-#include <cmath>
-#include <string>
-
 #include "mesh/io/cells.h"
 #include "mesh/io/field.h"
 #include "mesh/io/mesh_io.h"
 #include "mesh/io/scanner.h"
+
+#include <cmath>
+#include <string>
 
 namespace vo::io {
 
 namespace {
 
 class TetgenReader {
-public:
+  public:
     TetgenReader(std::string_view node, std::string_view ele, const std::string& source,
                  const ReadOptions& options)
         : node_name_(source + ".node"), ele_name_(source + ".ele"), ns_(node, node_name_, '#'),
@@ -26,7 +26,7 @@ public:
     }
     Mesh read();
 
-private:
+  private:
     void node_header();
     void node_lines();
     void ele_header();
@@ -108,19 +108,22 @@ void TetgenReader::node_lines() {
         record(ns_, fields, "node " + std::to_string(i));
         int64_t id = 0;
         if (!parse_int(tok_[0], id)) ns_.fail("malformed node id " + quoted(tok_[0]));
-        if (i == 0 && id != 0 && id != 1) ns_.fail("the first node id must be 0 or 1, found " + std::to_string(id));
+        if (i == 0 && id != 0 && id != 1)
+            ns_.fail("the first node id must be 0 or 1, found " + std::to_string(id));
         if (i == 0) base_ = id;
         if (id != base_ + static_cast<int64_t>(i)) {
             ns_.fail("node id " + std::to_string(id) + " out of sequence (expected " +
                      std::to_string(base_ + static_cast<int64_t>(i)) + ")");
         }
-        for (int a = 0; a < 3; ++a) mesh_.points[i][a] = value(ns_, 1 + static_cast<std::size_t>(a), "coordinate");
+        for (int a = 0; a < 3; ++a)
+            mesh_.points[i][a] = value(ns_, 1 + static_cast<std::size_t>(a), "coordinate");
         for (int64_t a = 0; a < node_attrs_; ++a) {
             double v = value(ns_, static_cast<std::size_t>(4 + a), "attribute");
             if (a == keep) values[i] = v;
         }
     }
-    if (keep >= 0) picker_.keep(Location::point, "node_attr_" + std::to_string(keep), std::move(values));
+    if (keep >= 0)
+        picker_.keep(Location::point, "node_attr_" + std::to_string(keep), std::move(values));
 }
 
 void TetgenReader::ele_header() {
@@ -161,7 +164,8 @@ void TetgenReader::ele_lines() {
         }
         raw.offsets[k + 1] = static_cast<int64_t>(4 * (k + 1));
     }
-    if (keep >= 0) picker_.keep(Location::cell, "ele_attr_" + std::to_string(keep), std::move(values));
+    if (keep >= 0)
+        picker_.keep(Location::cell, "ele_attr_" + std::to_string(keep), std::move(values));
     std::vector<int32_t> types(n, 10);
     assemble_cells(es_, std::move(raw), types, mesh_);
     if (per_tet_ == 10) mesh_.notices.push_back("10-node tetrahedra: kept their 4 corner nodes");
@@ -184,9 +188,9 @@ Mesh TetgenReader::read() {
     return std::move(mesh_);
 }
 
-}  // namespace
+} // namespace
 
-}  // namespace vo::io
+} // namespace vo::io
 
 namespace vo {
 
@@ -195,4 +199,4 @@ Mesh read_tetgen(std::string_view node, std::string_view ele, const std::string&
     return io::TetgenReader(node, ele, source, options).read();
 }
 
-}  // namespace vo
+} // namespace vo

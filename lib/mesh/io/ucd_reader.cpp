@@ -7,15 +7,15 @@
 // Vertex orders: UCD lists a pyramid's apex first and its base after, VTK the base first and
 // the apex last (vtkAVSucdReader rotates them the same way); tet, prism and hex corners are
 // taken in the file's order, as vtkAVSucdReader does (prism = VTK wedge: two triangles).
-#include <algorithm>
-#include <climits>
-#include <cmath>
-#include <utility>
-
 #include "mesh/io/cells.h"
 #include "mesh/io/field.h"
 #include "mesh/io/mesh_io.h"
 #include "mesh/io/scanner.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <utility>
 
 namespace vo::io {
 
@@ -26,13 +26,12 @@ struct UcdType {
     int vtk_type;
     int vertices;
 };
-constexpr UcdType kUcdTypes[] = {{"pt", 1, 1},   {"line", 3, 2},  {"tri", 5, 3},
-                                 {"quad", 9, 4}, {"tet", 10, 4},  {"pyr", 14, 5},
-                                 {"prism", 13, 6}, {"hex", 12, 8}};
+constexpr UcdType kUcdTypes[] = {{"pt", 1, 1},   {"line", 3, 2}, {"tri", 5, 3},    {"quad", 9, 4},
+                                 {"tet", 10, 4}, {"pyr", 14, 5}, {"prism", 13, 6}, {"hex", 12, 8}};
 
 // Node or cell labels to 0-based indices: arithmetic when consecutive, else a sorted table.
 class IdMap {
-public:
+  public:
     void build(const std::vector<int64_t>& ids, const Scanner& at, const std::string& what) {
         n_ = ids.size();
         first_ = n_ > 0 ? ids[0] : 0;
@@ -55,11 +54,12 @@ public:
             if (id < first_ || id - first_ >= static_cast<int64_t>(n_)) return -1;
             return id - first_;
         }
-        auto it = std::lower_bound(sorted_.begin(), sorted_.end(), std::pair<int64_t, int64_t>{id, INT64_MIN});
+        auto it = std::lower_bound(sorted_.begin(), sorted_.end(),
+                                   std::pair<int64_t, int64_t>{id, INT64_MIN});
         return it != sorted_.end() && it->first == id ? it->second : -1;
     }
 
-private:
+  private:
     bool consecutive_ = true;
     int64_t first_ = 0;
     std::size_t n_ = 0;
@@ -67,7 +67,7 @@ private:
 };
 
 class UcdReader {
-public:
+  public:
     UcdReader(std::string_view bytes, const std::string& source, const ReadOptions& options)
         : sc_(bytes, source, '#'), options_(options), budget_(options.limits),
           picker_(options.scalar) {
@@ -75,7 +75,7 @@ public:
     }
     Mesh read();
 
-private:
+  private:
     void header();
     void nodes();
     void cells();
@@ -120,7 +120,8 @@ void UcdReader::header() {
     next_record("the header line");
     if (tok_.size() != 5) {
         sc_.fail("the header must hold 5 numbers (points cells point-data cell-data "
-                 "model-data), found " + std::to_string(tok_.size()) + " fields");
+                 "model-data), found " +
+                 std::to_string(tok_.size()) + " fields");
     }
     const Limits& lim = options_.limits;
     const uint64_t caps[5] = {lim.max_points, lim.max_cells, 1u << 20, 1u << 20, 1u << 20};
@@ -129,7 +130,8 @@ void UcdReader::header() {
     int64_t* dst[5] = {&npoints_, &ncells_, &ndata_point_, &ndata_cell_, &ndata_model_};
     for (int i = 0; i < 5; ++i) {
         *dst[i] = int_token(tok_[i], names[i]);
-        if (*dst[i] < 0) sc_.fail(std::string(names[i]) + " " + std::to_string(*dst[i]) + " is negative");
+        if (*dst[i] < 0)
+            sc_.fail(std::string(names[i]) + " " + std::to_string(*dst[i]) + " is negative");
         if (static_cast<uint64_t>(*dst[i]) > caps[i]) {
             sc_.fail(std::string(names[i]) + " " + std::to_string(*dst[i]) +
                      " is above the limit of " + std::to_string(caps[i]));
@@ -148,7 +150,8 @@ void UcdReader::nodes() {
     for (std::size_t i = 0; i < n; ++i) {
         next_record("node " + std::to_string(i) + " of " + std::to_string(n));
         if (tok_.size() != 4)
-            sc_.fail("a node line holds 'id x y z', found " + std::to_string(tok_.size()) + " fields");
+            sc_.fail("a node line holds 'id x y z', found " + std::to_string(tok_.size()) +
+                     " fields");
         node_ids_[i] = int_token(tok_[0], "node id");
         for (int a = 0; a < 3; ++a) mesh_.points[i][a] = finite_token(tok_[1 + a], "coordinate");
     }
@@ -175,18 +178,19 @@ void UcdReader::cell_line(std::size_t k) {
         if (iequals(tok_[2], t.name)) type = &t;
     if (!type) sc_.fail("unknown UCD cell type " + quoted(tok_[2]));
     if (tok_.size() != static_cast<std::size_t>(3 + type->vertices)) {
-        sc_.fail("a " + std::string(type->name) + " cell needs " +
-                 std::to_string(type->vertices) + " node ids, found " +
-                 std::to_string(tok_.size() - 3));
+        sc_.fail("a " + std::string(type->name) + " cell needs " + std::to_string(type->vertices) +
+                 " node ids, found " + std::to_string(tok_.size() - 3));
     }
     int32_t ids[8];
     for (int v = 0; v < type->vertices; ++v) {
         const int64_t id = int_token(tok_[3 + v], "node id");
         const int64_t idx = node_map_.find(id);
-        if (idx < 0) sc_.fail("node id " + std::to_string(id) + " is not defined (cell " + std::to_string(k) + ")");
+        if (idx < 0)
+            sc_.fail("node id " + std::to_string(id) + " is not defined (cell " +
+                     std::to_string(k) + ")");
         ids[v] = static_cast<int32_t>(idx);
     }
-    if (type->vtk_type == 14) std::rotate(ids, ids + 1, ids + 5);  // apex first -> apex last
+    if (type->vtk_type == 14) std::rotate(ids, ids + 1, ids + 5); // apex first -> apex last
     raw_.conn.insert(raw_.conn.end(), ids, ids + type->vertices);
     raw_.offsets.push_back(static_cast<int64_t>(raw_.conn.size()));
     types_[k] = type->vtk_type;
@@ -250,7 +254,8 @@ void UcdReader::data(Location loc, int64_t nvalues) {
             if (!parse_real(tok_[v], x)) sc_.fail("malformed value " + quoted(tok_[v]));
             if (keep >= 0 && static_cast<int64_t>(v) == column + 1) {
                 if (!std::isfinite(x))
-                    sc_.fail("non-finite value of " + quoted(labels[static_cast<std::size_t>(keep)]));
+                    sc_.fail("non-finite value of " +
+                             quoted(labels[static_cast<std::size_t>(keep)]));
                 values[static_cast<std::size_t>(idx)] = x;
             }
         }
@@ -273,9 +278,9 @@ Mesh UcdReader::read() {
     return std::move(mesh_);
 }
 
-}  // namespace
+} // namespace
 
-}  // namespace vo::io
+} // namespace vo::io
 
 namespace vo {
 
@@ -283,4 +288,4 @@ Mesh read_ucd(std::string_view bytes, const std::string& source, const ReadOptio
     return io::UcdReader(bytes, source, options).read();
 }
 
-}  // namespace vo
+} // namespace vo

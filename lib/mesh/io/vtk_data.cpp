@@ -2,9 +2,9 @@
 // (VECTORS, NORMALS, TENSORS, TEXTURE_COORDINATES, COLOR_SCALARS, LOOKUP_TABLE, GLOBAL_IDS,
 // PEDIGREE_IDS, EDGE_FLAGS) and the METADATA blocks of version 5. Single-component point and cell
 // arrays are offered to the FieldPicker; only the one it wants is kept.
-#include <cmath>
-
 #include "mesh/io/vtk_parser.h"
+
+#include <cmath>
 
 namespace vo::io {
 
@@ -124,8 +124,8 @@ void VtkParser::optional_metadata() {
     }
 }
 
-void VtkParser::array_values(const std::string& name, VtkType t, int64_t components,
-                             int64_t tuples, bool candidate) {
+void VtkParser::array_values(const std::string& name, VtkType t, int64_t components, int64_t tuples,
+                             bool candidate) {
     const uint64_t count =
         saturating_mul(static_cast<uint64_t>(components), static_cast<uint64_t>(tuples));
     if (candidate && in_section_ && picker_.wants(sc_, section_, name, components)) {
@@ -156,4 +156,4 @@ void VtkParser::skip_values(VtkType t, uint64_t count, std::string_view what) {
     }
 }
 
-}  // namespace vo::io
+} // namespace vo::io

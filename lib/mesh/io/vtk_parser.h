@@ -2,26 +2,26 @@
 // The VTK legacy unstructured-grid parser behind read_vtk (internal to lib/mesh/io). Structure
 // (header, POINTS, CELLS, CELL_TYPES, sections) lives in vtk_reader.cpp, data arrays (SCALARS,
 // FIELD, attributes to skip, METADATA) in vtk_data.cpp, and typed value loops here.
-#include <cmath>
-#include <cstdint>
-#include <string>
-#include <string_view>
-#include <vector>
-
 #include "mesh/io/binary.h"
 #include "mesh/io/cells.h"
 #include "mesh/io/field.h"
 #include "mesh/io/mesh_io.h"
 #include "mesh/io/scanner.h"
 
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
 namespace vo::io {
 
 class VtkParser {
-public:
+  public:
     VtkParser(std::string_view bytes, const std::string& source, const ReadOptions& options);
     Mesh parse();
 
-private:
+  private:
     // vtk_reader.cpp
     void header();
     bool structure_keyword(const std::string& keyword);
@@ -127,4 +127,4 @@ void VtkParser::read_integers(VtkType t, uint64_t count, std::string_view what, 
     });
 }
 
-}  // namespace vo::io
+} // namespace vo::io

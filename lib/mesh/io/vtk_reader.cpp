@@ -2,15 +2,14 @@
 // classic CELLS layout (count, ids per cell) and the version 5 layout (CELLS nOffsets nConn,
 // then OFFSETS and CONNECTIVITY arrays), CELL_TYPES and the POINT_DATA / CELL_DATA sections.
 // Binary data is big-endian and starts right after the newline of its keyword line.
+#include "mesh/io/vtk_parser.h"
+
 #include <algorithm>
 #include <climits>
 
-#include "mesh/io/vtk_parser.h"
-
 namespace vo::io {
 
-VtkParser::VtkParser(std::string_view bytes, const std::string& source,
-                     const ReadOptions& options)
+VtkParser::VtkParser(std::string_view bytes, const std::string& source, const ReadOptions& options)
     : sc_(bytes, source), options_(options), budget_(options.limits), picker_(options.scalar) {
     mesh_.source = source;
 }
@@ -40,7 +39,7 @@ void VtkParser::header() {
     if (major < 1 || major > 5)
         sc_.fail("unsupported VTK legacy version " + quoted(version) + " (2.0 to 5.1 are read)");
     version_major_ = static_cast<int>(major);
-    sc_.line();  // the title
+    sc_.line(); // the title
     std::string_view format = trim(sc_.line());
     if (iequals(format, "BINARY")) {
         binary_ = true;
@@ -100,7 +99,8 @@ void VtkParser::points() {
     budget_.charge(sc_, static_cast<uint64_t>(n), sizeof(Vec3), "POINTS");
     mesh_.points.resize(static_cast<std::size_t>(n));
     read_reals(t, values, "point coordinate", [&](uint64_t i, double v) {
-        if (!std::isfinite(v)) fail_value(i, "point " + std::to_string(i / 3) + ": non-finite coordinate");
+        if (!std::isfinite(v))
+            fail_value(i, "point " + std::to_string(i / 3) + ": non-finite coordinate");
         mesh_.points[i / 3][static_cast<int>(i % 3)] = v;
     });
     have_points_ = true;
@@ -134,7 +134,7 @@ void VtkParser::cells_classic(int64_t ncells, int64_t size) {
     budget_.charge(sc_, static_cast<uint64_t>(size - ncells), 4, "CELLS connectivity");
     raw_.offsets.reserve(static_cast<std::size_t>(ncells) + 1);
     raw_.conn.reserve(static_cast<std::size_t>(size - ncells));
-    int64_t k = 0, left = 0;  // the current cell and its ids still to come
+    int64_t k = 0, left = 0; // the current cell and its ids still to come
     auto cell = [&] { return "cell " + std::to_string(k); };
     read_integers(VtkType::i32, static_cast<uint64_t>(size), "CELLS", [&](uint64_t i, int64_t v) {
         if (left > 0) {
@@ -149,8 +149,8 @@ void VtkParser::cells_classic(int64_t ncells, int64_t size) {
                               std::to_string(ncells) + " cells need");
         }
         if (v < 0 || static_cast<uint64_t>(v) >= static_cast<uint64_t>(size) - i) {
-            sc_.fail_at(cell(), "point count " + std::to_string(v) +
-                                    " runs past the CELLS size " + std::to_string(size));
+            sc_.fail_at(cell(), "point count " + std::to_string(v) + " runs past the CELLS size " +
+                                    std::to_string(size));
         }
         left = v;
         if (left == 0) raw_.offsets.push_back(static_cast<int64_t>(raw_.conn.size())), ++k;
@@ -179,16 +179,17 @@ void VtkParser::offsets_array(int64_t noffsets, int64_t nconn) {
     raw_.offsets.assign(static_cast<std::size_t>(noffsets), 0);
     read_integers(t, static_cast<uint64_t>(noffsets), "offset", [&](uint64_t i, int64_t v) {
         const int64_t prev = i > 0 ? raw_.offsets[i - 1] : 0;
-        if (i == 0 && v != 0) fail_value(i, "the first offset must be 0, found " + std::to_string(v));
+        if (i == 0 && v != 0)
+            fail_value(i, "the first offset must be 0, found " + std::to_string(v));
         if (v < prev) {
-            sc_.fail_at("cell " + std::to_string(i - 1),
-                        "offset " + std::to_string(v) + " is below the previous offset " +
-                            std::to_string(prev));
+            sc_.fail_at("cell " + std::to_string(i - 1), "offset " + std::to_string(v) +
+                                                             " is below the previous offset " +
+                                                             std::to_string(prev));
         }
         if (v > nconn) {
-            sc_.fail_at("cell " + std::to_string(i - 1),
-                        "offset " + std::to_string(v) + " is beyond the connectivity size " +
-                            std::to_string(nconn));
+            sc_.fail_at("cell " + std::to_string(i - 1), "offset " + std::to_string(v) +
+                                                             " is beyond the connectivity size " +
+                                                             std::to_string(nconn));
         }
         raw_.offsets[i] = v;
     });
@@ -209,8 +210,8 @@ void VtkParser::connectivity_array(int64_t nconn) {
     raw_.conn.resize(static_cast<std::size_t>(nconn));
     read_integers(t, static_cast<uint64_t>(nconn), "point id", [&](uint64_t i, int64_t v) {
         if (v < 0 || v > INT32_MAX) {
-            auto it = std::upper_bound(raw_.offsets.begin(), raw_.offsets.end(),
-                                       static_cast<int64_t>(i));
+            auto it =
+                std::upper_bound(raw_.offsets.begin(), raw_.offsets.end(), static_cast<int64_t>(i));
             sc_.fail_at("cell " + std::to_string(it - raw_.offsets.begin() - 1),
                         "point id " + std::to_string(v) + " out of range");
         }
@@ -272,8 +273,8 @@ void VtkParser::values_fit(VtkType t, uint64_t count, std::string_view what) con
         sc_.check_fits(count, 2, what);
         return;
     }
-    const uint64_t bytes = t == VtkType::bit ? count / 8 + (count % 8 != 0)
-                                             : saturating_mul(count, vtk_type_size(t));
+    const uint64_t bytes =
+        t == VtkType::bit ? count / 8 + (count % 8 != 0) : saturating_mul(count, vtk_type_size(t));
     if (bytes > sc_.remaining()) {
         sc_.fail("truncated: " + std::to_string(count) + " " + std::string(what) + " need " +
                  std::to_string(bytes) + " bytes, only " + std::to_string(sc_.remaining()) +
@@ -296,7 +297,7 @@ void VtkParser::fail_value(uint64_t i, const std::string& what) const {
     sc_.fail_at("byte " + std::to_string(block_start_ + at), what);
 }
 
-}  // namespace vo::io
+} // namespace vo::io
 
 namespace vo {
 
@@ -304,4 +305,4 @@ Mesh read_vtk(std::string_view bytes, const std::string& source, const ReadOptio
     return io::VtkParser(bytes, source, options).parse();
 }
 
-}  // namespace vo
+} // namespace vo

@@ -1,15 +1,15 @@
 // VTK legacy 5.1 BINARY writer: big-endian POINTS double, CELLS/OFFSETS/CONNECTIVITY
 // vtktypeint64, CELL_TYPES int, CELL_DATA and POINT_DATA (SCALARS + FIELD arrays of doubles).
+#include "core/error.h"
+#include "mesh/io/binary.h"
+#include "mesh/io/mesh_io.h"
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <system_error>
 #include <thread>
-
-#include "core/error.h"
-#include "mesh/io/binary.h"
-#include "mesh/io/mesh_io.h"
 
 namespace vo {
 
@@ -63,7 +63,7 @@ void append_cells(std::string& out, const Mesh& mesh) {
     out += '\n';
 }
 
-}  // namespace
+} // namespace
 
 std::string vtk_bytes(const Mesh& mesh, const VtkWriteOptions& options) {
     const std::size_t np = mesh.num_points(), nc = mesh.num_cells();
@@ -116,8 +116,9 @@ void write_vtk(const Mesh& mesh, const std::string& path, const VtkWriteOptions&
     if (ec) {
         std::error_code ignored;
         fs::remove(tmp, ignored);
-        throw ResourceError(path + ": cannot rename the temporary file into place: " + ec.message());
+        throw ResourceError(path +
+                            ": cannot rename the temporary file into place: " + ec.message());
     }
 }
 
-}  // namespace vo
+} // namespace vo
