@@ -1,0 +1,144 @@
+// visorder sort MESH --view V: one back-to-front order, its statistics and its cycles.
+#include "common.h"
+#include "core/error.h"
+#include "core/timer.h"
+#include "format.h"
+#include "mesh/topology.h"
+#include "order_file.h"
+#include "report.h"
+#include "sort/sorter.h"
+#include "view_arg.h"
+
+#include <ostream>
+
+namespace vo::cli {
+
+namespace {
+
+const char* kHelp =
+    R"HELP(usage: visorder sort MESH --view V [--sorter sxmpvo|mpvo] [--order FILE] [--threads N]
+                    [--size WxH] [--allow-cycles] [--float-only] [--scalar NAME] [--json]
+
+Computes a back-to-front visibility order of all cells for one view and prints the figures of
+the paper's Tables 1 and 3 for the run: n, b (exterior triangles scanned), a (pixel fragments),
+w*h (A-buffer pixels), PN relations (and pairs before removing duplicates), insertions at the
+head of their PIX list, the time of each of the four phases (and of the cycle search), the peak
+memory of the sorter's own data, and the exact predicate fallbacks. A visibility cycle is
+reported with its evidence (each relation's shared triangle or pixel and exterior triangles),
+whether it was re-checked exactly, and the relations broken to complete the order.
+
+options:
+  --view V         a view JSON file, inline JSON ('{...}'), or auto[:X,Y,Z] (a framed
+                   perspective view with the eye in direction X,Y,Z from the centre; default
+                   auto:1,1,1)
+  --size WxH       image size of an auto view (default 512x512); overrides a JSON view's size
+  --sorter S       sxmpvo (default: exact in image space) or mpvo (MPVO arrows only)
+  --order FILE     write the order: one 0-based cell id per line, back to front, in the mesh
+                   file's own cell ids (written to a temporary file, then renamed)
+  --threads N      threads for phases I and III (default 1; 0: every hardware thread)
+  --allow-cycles   exit 0 even when the view is cyclic (the order is written either way)
+  --float-only     plain floating point instead of filtered exact predicates (for stability
+                   studies only: the order is no longer guaranteed)
+  --scalar NAME    the field to read (no influence on the order)
+  --json           print a JSON report instead of text
+
+exit status: 0 done; 1 the view is cyclic (unless --allow-cycles); 2 bad usage; 3 invalid input.
+
+examples:
+  visorder sort mesh.vtk --view auto --order order.txt
+  visorder sort mesh.vtk --view view.json --threads 2 --json
+  visorder sort sticks.vtk --view auto:0,0,1 --allow-cycles
+)HELP";
+
+struct SortRun {
+    std::string view_label;
+    View view;
+    std::string sorter, order_path;
+    unsigned threads = 1;
+    bool float_only = false;
+    double read_s = 0, topology_s = 0;
+};
+
+void write_json(Io& io, const SortRun& run, const Topology& topo, const SortResult& r) {
+    JsonWriter w;
+    w.begin_object().field("mesh", topo.mesh().source).field("view_source", run.view_label);
+    w.key("view");
+    write_view(w, run.view);
+    w.field("sorter", run.sorter).field("threads", run.threads);
+    w.field("arith", run.float_only ? "float_only" : "exact");
+    if (!run.order_path.empty()) w.field("order_file", run.order_path);
+    w.key("stats");
+    write_sort_stats_json(w, r.stats);
+    w.key("times_s").begin_object().field("read", run.read_s).field("topology", run.topology_s);
+    w.end_object();
+    write_cycles_members(w, topo, r);
+    w.end_object();
+    emit_json(io, w);
+}
+
+void write_text(Io& io, const SortRun& run, const Topology& topo, const SortResult& r) {
+    const View& v = run.view;
+    io.out << "sort " << topo.mesh().source << ": view " << run.view_label << " (" << v.width << "x"
+           << v.height << " " << to_string(v.projection) << "), sorter " << run.sorter << ", "
+           << plural(run.threads, "thread", "threads") << (run.float_only ? ", FLOAT ONLY" : "")
+           << "\n";
+    io.out << row("read, topology",
+                  format_seconds(run.read_s) + ", " + format_seconds(run.topology_s));
+    io.out << sort_stats_text(r.stats) << cycles_text(topo, r);
+    if (!run.order_path.empty())
+        io.out << "  order written to " << run.order_path << " ("
+               << group(static_cast<int64_t>(r.order.size())) << " cell ids, back to front)\n";
+}
+
+int run_sort(const std::vector<std::string>& argv, Io& io) {
+    Args args("sort", argv,
+              {{"view", true},
+               {"size", true},
+               {"sorter", true},
+               {"order", true},
+               {"threads", true},
+               {"allow-cycles", false},
+               {"float-only", false},
+               {"scalar", true},
+               {"json", false}});
+    const std::string& path = args.positional(0, "MESH (the mesh to sort)");
+    args.expect_positionals(1);
+    if (!args.value("view")) throw UsageError("sort: missing --view V (a file, '{...}' or auto)");
+    SortRun run;
+    run.threads = threads_option(args);
+    run.sorter = checked_sorter_name(args);
+    run.order_path = args.value("order").value_or("");
+    run.float_only = args.flag("float-only");
+    auto size = size_option(args);
+    ViewArg view_arg(*args.value("view"), "sort");
+    run.view_label = view_arg.label();
+    Mesh mesh = load_mesh(path, args.value("scalar").value_or(""), io, run.read_s);
+    run.view = view_arg.resolve(mesh.bounds(), size);
+    Camera cam(run.view, view_arg.label());
+    Stopwatch clock;
+    Topology topo(mesh);
+    run.topology_s = clock.seconds();
+    auto sorter = make_sorter(run.sorter, topo);
+    SortOptions opt;
+    opt.threads = run.threads;
+    opt.arith = run.float_only ? Arith::float_only : Arith::exact;
+    SortResult r = sorter->sort(cam, opt);
+    validate_order(r.order, topo.num_cells());
+    if (!run.order_path.empty()) write_order_file(mesh, r.order, run.order_path);
+    if (args.flag("json"))
+        write_json(io, run, topo, r);
+    else
+        write_text(io, run, topo, r);
+    if (!r.cyclic() || args.flag("allow-cycles")) return 0;
+    io.err << "visorder: sort: the view is cyclic ("
+           << plural(r.stats.cyclic_components, "cyclic component", "cyclic components")
+           << "); --allow-cycles accepts it\n";
+    return 1;
+}
+
+const CommandRegistrar kSort({"sort", "a back-to-front order for one view, its timings and cycles",
+                              kHelp, 30, run_sort});
+
+} // namespace
+
+} // namespace vo::cli

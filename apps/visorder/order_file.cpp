@@ -1,0 +1,142 @@
+#include "order_file.h"
+
+#include "core/error.h"
+#include "view_arg.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <unistd.h>
+
+namespace vo::cli {
+
+std::string order_text(const Mesh& mesh, const std::vector<int32_t>& order) {
+    std::string s;
+    s.reserve(order.size() * 8);
+    char buf[24];
+    for (int32_t c : order) {
+        auto [end, ec] =
+            std::to_chars(buf, buf + sizeof buf, mesh.file_id(static_cast<std::size_t>(c)));
+        s.append(buf, end);
+        s += '\n';
+    }
+    return s;
+}
+
+void write_order_file(const Mesh& mesh, const std::vector<int32_t>& order,
+                      const std::string& path) {
+    std::string text = order_text(mesh, order);
+    std::string tmp = path + ".tmp." + std::to_string(::getpid());
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw ResourceError("cannot write the order file '" + path + "'");
+        out.write(text.data(), static_cast<std::streamsize>(text.size()));
+        out.close();
+        if (!out) {
+            std::remove(tmp.c_str());
+            throw ResourceError("writing the order file '" + path + "' failed (disk full?)");
+        }
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        std::remove(tmp.c_str());
+        throw ResourceError("cannot rename the order file into '" + path + "'");
+    }
+}
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+        s.remove_suffix(1);
+    return s;
+}
+
+std::string shown(std::string_view s) {
+    return "'" + std::string(s.substr(0, 40)) + (s.size() > 40 ? "...'" : "'");
+}
+
+// The cell index of one line's id, or throws.
+int32_t cell_of_line(std::string_view raw, const std::vector<int64_t>& to_cell,
+                     const std::string& source, const std::string& where) {
+    std::string_view s = trim(raw);
+    if (s.empty()) throw InputError(source, where, "empty line (expected one cell id)");
+    int64_t id = 0;
+    auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), id);
+    if (end != s.data() + s.size() || (ec != std::errc() && ec != std::errc::result_out_of_range))
+        throw InputError(source, where, shown(s) + " is not a cell id (one integer per line)");
+    auto n = static_cast<int64_t>(to_cell.size());
+    if (ec == std::errc::result_out_of_range || id < 0 || id >= n)
+        throw InputError(source, where,
+                         "cell id " + std::string(s) +
+                             " is out of range (the mesh has cell ids 0.." + std::to_string(n - 1) +
+                             ")");
+    int64_t c = to_cell[static_cast<std::size_t>(id)];
+    if (c < 0)
+        throw InputError(source, where,
+                         "cell id " + std::to_string(id) +
+                             " is a lower-dimensional cell the reader skipped, not a volume cell");
+    return static_cast<int32_t>(c);
+}
+
+// file id -> cell index (-1 for skipped cells); generated meshes may leave file_cell_count 0.
+std::vector<int64_t> file_to_cell(const Mesh& mesh) {
+    auto n = std::max<int64_t>(mesh.file_cell_count, static_cast<int64_t>(mesh.num_cells()));
+    std::vector<int64_t> map(static_cast<std::size_t>(n), -1);
+    for (std::size_t c = 0; c < mesh.num_cells(); ++c)
+        map[static_cast<std::size_t>(mesh.file_id(c))] = static_cast<int64_t>(c);
+    return map;
+}
+
+void check_complete(const std::vector<int64_t>& first_line, const Mesh& mesh,
+                    const std::string& source) {
+    std::string missing;
+    int64_t count = 0;
+    for (std::size_t c = 0; c < first_line.size(); ++c) {
+        if (first_line[c] != 0) continue;
+        if (++count <= 5)
+            missing += (missing.empty() ? "" : ", ") + std::to_string(mesh.file_id(c));
+    }
+    if (count > 0)
+        throw InputError(source, "end of file",
+                         std::to_string(count) + " of " + std::to_string(first_line.size()) +
+                             " cells are missing (cell ids " + missing + (count > 5 ? " ..." : "") +
+                             ")");
+}
+
+} // namespace
+
+std::vector<int32_t> parse_order(std::string_view text, const std::string& source,
+                                 const Mesh& mesh) {
+    std::vector<int64_t> to_cell = file_to_cell(mesh);
+    std::vector<int64_t> first_line(mesh.num_cells(), 0); // 0: not seen yet
+    std::vector<int32_t> order;
+    order.reserve(mesh.num_cells());
+    int64_t line = 0;
+    for (std::size_t pos = 0; pos < text.size();) {
+        std::size_t nl = text.find('\n', pos);
+        std::size_t end = nl == std::string_view::npos ? text.size() : nl;
+        std::string where = "line " + std::to_string(++line);
+        int32_t c = cell_of_line(text.substr(pos, end - pos), to_cell, source, where);
+        auto& seen = first_line[static_cast<std::size_t>(c)];
+        if (seen != 0)
+            throw InputError(source, where,
+                             "cell id " +
+                                 std::to_string(mesh.file_id(static_cast<std::size_t>(c))) +
+                                 " appears twice (first on line " + std::to_string(seen) + ")");
+        seen = line;
+        order.push_back(c);
+        pos = end + 1;
+    }
+    check_complete(first_line, mesh, source);
+    return order;
+}
+
+std::vector<int32_t> read_order_file(const std::string& path, const Mesh& mesh) {
+    // At most 21 bytes per cell id line plus blanks; a larger file cannot be a valid order.
+    std::size_t max_bytes = 64 * (mesh.num_cells() + 1) + 1024;
+    return parse_order(read_text_file(path, max_bytes), path, mesh);
+}
+
+} // namespace vo::cli

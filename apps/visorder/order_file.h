@@ -1,0 +1,30 @@
+#pragma once
+// Order files (SPEC §3): text, one 0-based cell id per line, back to front, in the mesh file's
+// own cell ids (Mesh::file_id: lower-dimensional cells the reader skipped keep their place in the
+// numbering and never appear), nothing else. Not CLI-specific: `sort --order` writes them and
+// `verify --order` will read them; a candidate for lib/ once a second user exists.
+#include "mesh/mesh.h"
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace vo::cli {
+
+// The order file's text for `order` (cell indices of `mesh`, back to front).
+std::string order_text(const Mesh& mesh, const std::vector<int32_t>& order);
+// Writes order_text() to a temporary file next to `path` and renames it over `path`.
+// Failures throw ResourceError (as write_vtk does).
+void write_order_file(const Mesh& mesh, const std::vector<int32_t>& order, const std::string& path);
+
+// Parses an order for `mesh` and maps file ids back to cell indices. Lines may carry blanks
+// around the id and end in "\r\n"; the last newline is optional. InputError(source, "line N",
+// what) for an empty line, a non-integer, an id outside the file's cells, the id of a skipped
+// lower-dimensional cell, or a duplicate (naming the first line); InputError(source, "end of
+// file", ...) when cells are missing (naming the first few).
+std::vector<int32_t> parse_order(std::string_view text, const std::string& source,
+                                 const Mesh& mesh);
+std::vector<int32_t> read_order_file(const std::string& path, const Mesh& mesh);
+
+} // namespace vo::cli

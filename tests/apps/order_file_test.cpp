@@ -1,0 +1,114 @@
+// The order-file reader and writer (apps/visorder/order_file.h), in-process.
+#include "core/error.h"
+#include "order_file.h"
+
+#include <gtest/gtest.h>
+
+using namespace vo;
+using namespace vo::cli;
+
+namespace {
+
+// Three tetrahedra stored from a file of five cells whose cells 1 and 4 were skipped (say,
+// boundary triangles): file ids 0, 2, 3.
+Mesh mesh_with_skipped_cells() {
+    Mesh m;
+    m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+    m.add_cell(CellType::tetra, {0, 1, 2, 3});
+    m.add_cell(CellType::tetra, {1, 2, 3, 4});
+    m.add_cell(CellType::tetra, {0, 1, 2, 4});
+    m.file_cell_ids = {0, 2, 3};
+    m.file_cell_count = 5;
+    m.skipped_by_vtk_type[5] = 2;
+    m.source = "m.vtk";
+    m.validate();
+    return m;
+}
+
+void expect_order_error(const std::string& text, const std::string& where,
+                        const std::string& what) {
+    Mesh m = mesh_with_skipped_cells();
+    try {
+        parse_order(text, "o.txt", m);
+        ADD_FAILURE() << "accepted: " << text;
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.source(), "o.txt");
+        EXPECT_EQ(e.where(), where) << e.what();
+        EXPECT_NE(e.detail().find(what), std::string::npos) << e.what();
+        EXPECT_EQ(e.code(), ExitCode::invalid_input);
+    }
+}
+
+} // namespace
+
+TEST(OrderFile, WritesFileIdsOnePerLine) {
+    Mesh m = mesh_with_skipped_cells();
+    EXPECT_EQ(order_text(m, {2, 0, 1}), "3\n0\n2\n");
+}
+
+TEST(OrderFile, ReadsBackTheCellIndices) {
+    Mesh m = mesh_with_skipped_cells();
+    std::vector<int32_t> order{1, 2, 0};
+    EXPECT_EQ(parse_order(order_text(m, order), "o.txt", m), order);
+}
+
+TEST(OrderFile, AcceptsBlanksCrLfAndNoFinalNewline) {
+    Mesh m = mesh_with_skipped_cells();
+    EXPECT_EQ(parse_order(" 3\r\n0\t\r\n2", "o.txt", m), (std::vector<int32_t>{2, 0, 1}));
+}
+
+TEST(OrderFile, WriteAndReadAFile) {
+    Mesh m = mesh_with_skipped_cells();
+    std::string path = ::testing::TempDir() + "/visorder_order_test.txt";
+    write_order_file(m, {0, 2, 1}, path);
+    EXPECT_EQ(read_order_file(path, m), (std::vector<int32_t>{0, 2, 1}));
+    std::remove(path.c_str());
+}
+
+TEST(OrderFile, RejectsANonInteger) {
+    expect_order_error("0\nabc\n2\n", "line 2", "'abc' is not a cell id");
+}
+TEST(OrderFile, RejectsAReal) {
+    expect_order_error("0\n2.0\n3\n", "line 2", "is not a cell id");
+}
+TEST(OrderFile, RejectsTwoIdsOnALine) {
+    expect_order_error("0 2\n3\n", "line 1", "is not a cell id");
+}
+TEST(OrderFile, RejectsAPlusSign) {
+    expect_order_error("+0\n2\n3\n", "line 1", "is not a cell id");
+}
+TEST(OrderFile, RejectsAnEmptyLine) {
+    expect_order_error("0\n\n2\n3\n", "line 2", "empty line");
+}
+TEST(OrderFile, RejectsANegativeId) {
+    expect_order_error("0\n-1\n", "line 2", "out of range");
+}
+TEST(OrderFile, RejectsAnIdPastTheEnd) {
+    expect_order_error("0\n2\n5\n", "line 3", "out of range (the mesh has cell ids 0..4)");
+}
+TEST(OrderFile, RejectsAHugeId) {
+    expect_order_error("99999999999999999999999\n", "line 1", "out of range");
+}
+TEST(OrderFile, RejectsASkippedCell) {
+    expect_order_error("0\n1\n2\n", "line 2",
+                       "cell id 1 is a lower-dimensional cell the reader skipped");
+}
+TEST(OrderFile, RejectsADuplicate) {
+    expect_order_error("0\n2\n0\n3\n", "line 3", "cell id 0 appears twice (first on line 1)");
+}
+TEST(OrderFile, RejectsMissingCells) {
+    expect_order_error("3\n", "end of file", "2 of 3 cells are missing (cell ids 0, 2)");
+}
+TEST(OrderFile, RejectsAnEmptyFile) {
+    expect_order_error("", "end of file", "3 of 3 cells are missing");
+}
+
+TEST(OrderFile, MissingFileIsInvalidInput) {
+    Mesh m = mesh_with_skipped_cells();
+    EXPECT_THROW(read_order_file("/nonexistent/order.txt", m), InputError);
+}
+
+TEST(OrderFile, UnwritablePathIsAResourceError) {
+    Mesh m = mesh_with_skipped_cells();
+    EXPECT_THROW(write_order_file(m, {0, 1, 2}, "/nonexistent/dir/order.txt"), ResourceError);
+}
