@@ -21,7 +21,8 @@ namespace {
 
 const char* kHelp =
     R"HELP(usage: visorder cycles MESH [--view V | --views N] [--size WxH] [--sorter S] [--threads N]
-                      [--max-cycles K] [--top T] [--out-vtk FILE] [--progress] [--json]
+                      [--max-cycles K] [--top T] [--out-vtk FILE] [--progress]
+                      [--scalar NAME] [--json]
 
 Looks for visibility cycles: for each view, the sorter's relations (MPVO arrows across shared
 faces and PN relations across ray-gaps) are searched for strongly connected components, and a
@@ -46,6 +47,7 @@ options:
                    (views in which the cell is in a reported cycle) and file_cell_id (its id in
                    MESH); with no cyclic cell the file holds no cells
   --progress       a progress line on standard error even when it is not a terminal
+  --scalar NAME    the point field carried into --out-vtk (default: the first point scalar)
   --json           print a JSON report instead of text
 
 exit status: 0 no view is cyclic; 1 some view is cyclic (a fault found); 2 bad usage;

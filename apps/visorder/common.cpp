@@ -1,6 +1,7 @@
 #include "common.h"
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/parallel.h"
 #include "core/timer.h"
 #include "mesh/io/mesh_io.h"
@@ -21,8 +22,15 @@ Mesh load_mesh(const std::string& path, const std::string& scalar, Io& io, doubl
 }
 
 std::optional<std::pair<int, int>> size_option(const Args& args) {
-    if (auto s = args.value("size")) return parse_size(*s, args.command() + ": --size");
-    return std::nullopt;
+    auto s = args.value("size");
+    if (!s) return std::nullopt;
+    auto size = parse_size(*s, args.command() + ": --size");
+    auto pixels = static_cast<uint64_t>(size.first) * static_cast<uint64_t>(size.second);
+    if (pixels > default_limits().max_pixels)
+        throw ResourceError(args.command() + ": --size " + *s + ": " + std::to_string(pixels) +
+                            " pixels exceed the limit of " +
+                            std::to_string(default_limits().max_pixels));
+    return size;
 }
 
 unsigned threads_option(const Args& args) {

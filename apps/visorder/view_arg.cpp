@@ -15,8 +15,6 @@ namespace {
 
 Vec3 auto_direction(const std::string& text, const std::string& command) {
     if (text == "auto") return {1, 1, 1};
-    if (text.compare(0, 5, "auto:") != 0)
-        throw UsageError(command + ": --view: expected auto or auto:X,Y,Z, found '" + text + "'");
     Vec3 d = parse_vec3(text.substr(5), command + ": --view auto");
     if (!(max_abs(d) > 0))
         throw UsageError(command + ": --view auto: the direction must not be zero");
@@ -37,7 +35,7 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes) {
 }
 
 ViewArg::ViewArg(const std::string& text, const std::string& command) {
-    if (text.compare(0, 4, "auto") == 0) {
+    if (text == "auto" || text.compare(0, 5, "auto:") == 0) {
         eye_direction_ = auto_direction(text, command);
         label_ = text == "auto" ? "auto:1,1,1" : text;
     } else if (!text.empty() && text[0] == '{') {

@@ -116,3 +116,28 @@ TEST(Errors, ViewCommand) {
     EXPECT_EXIT_CODE(run_visorder({"view", two_tets(), "--dir", "0,0,0"}), 2);
     EXPECT_EXIT_CODE(run_visorder({"view", two_tets(), "--ortho", "--fov", "20"}), 2);
 }
+
+TEST(Errors, ResourceLimits) {
+    // More points than Limits::max_points: refused before allocating.
+    RunResult huge = run_visorder({"gen", "slabs", "--nx", "4000", "--ny", "4000", "--nz", "4000",
+                                   "--out", scratch("huge.vtk")});
+    EXPECT_EXIT_CODE(huge, 4);
+    RunResult pixels =
+        run_visorder({"sort", two_tets(), "--view", "auto", "--size", "16000x16000"});
+    EXPECT_EXIT_CODE(pixels, 4);
+    EXPECT_NE(pixels.err.find("--size"), std::string::npos) << pixels.err;
+}
+
+// An allocation failure (std::bad_alloc) is exit 4 with one line, never a crash, and leaves no
+// partial output file.
+TEST(Errors, OutOfMemoryIsExitFour) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer needs more address space than the limit";
+#endif
+    std::string out = scratch("slabs.vtk");
+    RunResult r = run_visorder_limited(60000, {"gen", "slabs", "--nx", "50", "--ny", "50", "--nz",
+                                               "100", "--gaps", "5", "--out", out});
+    EXPECT_EXIT_CODE(r, 4);
+    EXPECT_EQ(r.err, "visorder: out of memory\n");
+    EXPECT_FALSE(file_exists(out));
+}

@@ -40,8 +40,13 @@ std::string scratch(const std::string& name) {
 }
 
 RunResult run_visorder(const std::vector<std::string>& args) {
+    return run_visorder_limited(0, args);
+}
+
+RunResult run_visorder_limited(long kib, const std::vector<std::string>& args) {
     std::string out = scratch(".stdout"), err = scratch(".stderr");
-    std::string cmd = shell_quote(VISORDER_BIN);
+    std::string cmd = kib > 0 ? "ulimit -v " + std::to_string(kib) + "; " : std::string();
+    cmd += shell_quote(VISORDER_BIN);
     for (const std::string& a : args) (cmd += ' ') += shell_quote(a);
     ((cmd += " >") += shell_quote(out)) += " 2>";
     (cmd += shell_quote(err)) += " </dev/null";

@@ -21,6 +21,8 @@ std::string scratch_dir();
 std::string scratch(const std::string& name);
 
 RunResult run_visorder(const std::vector<std::string>& args);
+// The same under `ulimit -v kib` (address space limit), to provoke allocation failures.
+RunResult run_visorder_limited(long kib, const std::vector<std::string>& args);
 // The output parsed as JSON (a test failure, and null, when it is not).
 Json parse_json(const RunResult& r);
 
