@@ -156,11 +156,11 @@ void write_text(Io& io, const CyclesRun& run, const Topology& topo) {
                   group(run.cyclic_views) + " of " + group(static_cast<int64_t>(run.views.size())));
     io.out << row("cells in cycles", group(static_cast<int64_t>(run.ranked.size())));
     if (!run.ranked.empty()) {
-        io.out << "  top cells:  file id    views  type\n";
+        io.out << "  top cells (most views first):\n      file id   views  type\n";
         for (std::size_t k = 0; k < std::min(run.top, run.ranked.size()); ++k) {
             auto c = static_cast<std::size_t>(run.ranked[k]);
             char buf[128];
-            std::snprintf(buf, sizeof buf, "             %8lld  %6d  %s\n",
+            std::snprintf(buf, sizeof buf, "  %11lld  %6d  %s\n",
                           static_cast<long long>(m.file_id(c)), run.count[c],
                           to_string(m.cell_types[c]));
             io.out << buf;
