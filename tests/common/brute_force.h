@@ -58,12 +58,26 @@ inline BruteCheck brute_force_check(const Topology& topo, const Camera& cam, con
     for (std::size_t k = 0; k < order.size(); ++k) pos[static_cast<std::size_t>(order[k])] = static_cast<int32_t>(k);
     std::vector<std::array<int32_t, 3>> tris;
     std::vector<BruteSegment> segs;
+    // Bounding spheres: a ray farther than a cell's radius (+ slack) from its centre misses it.
+    const auto& pts = topo.mesh().points;
+    std::vector<Vec3> centre(topo.num_cells());
+    std::vector<double> radius(topo.num_cells(), 0.0);
+    for (std::size_t c = 0; c < topo.num_cells(); ++c) {
+        auto ids = topo.mesh().cell(c);
+        for (int32_t v : ids) centre[c] += pts[static_cast<std::size_t>(v)] / double(ids.size());
+        for (int32_t v : ids) radius[c] = std::max(radius[c], length(pts[static_cast<std::size_t>(v)] - centre[c]));
+        radius[c] = radius[c] * (1 + 1e-6) + 1e-12 * max_abs(centre[c]);
+    }
     for (int j = 0; j < cam.height(); ++j)
         for (int i = 0; i < cam.width(); ++i) {
             Ray r = cam.pixel_ray(i, j);
             segs.clear();
             for (std::size_t c = 0; c < topo.num_cells(); ++c) {
                 if (topo.status(c) == CellStatus::degenerate) continue;
+                Vec3 q = centre[c] - r.origin;
+                double t = dot(q, r.dir) / dot(r.dir, r.dir);
+                if (length(q - t * r.dir) > radius[c]) continue;
+                if (cam.perspective() && t < 0 && length(q) > radius[c]) continue;
                 double t0, t1;
                 bool sure;
                 bool met = clip_cell(topo, c, r, cam.perspective(), tris, t0, t1, sure);
