@@ -17,7 +17,7 @@
 // so front = 1 - E and back = E - exp(-D), both >= 0 (exp(-D) <= E <= 1): a non-negative
 // combination of the colours, accurate per component whenever the two weights are.
 //
-// Regimes of emission_weights (seams: D = 0.25, the near-constant test, the sign of k):
+// Regimes of emission_weights (seams: D = 0.25 and the sign of k):
 //  * series (0 < D < 0.25): with kappa = k / (2D) = (B-A)/(A+B) in [-1, 1],
 //      front = D sum_n (-D)^n q_n(kappa),
 //      q_n(kappa) = (1/n!) integral_0^1 (1-u) (1 + kappa (2u-1)) (u + kappa (u^2-u))^n du,
@@ -25,8 +25,9 @@
 //    tail below 2^-56 relative (N <= 11; N = 0 for D < 1.7e-17), and back = opacity - front with
 //    opacity = -expm1(-D); front / opacity and back / opacity lie in [1/3, 2/3] here, so the
 //    subtraction loses at most a factor 3. The closed forms below would cancel like 1/D^2.
-//  * near constant (|k| 2e16 < max(A,B)^2): E = (1 - exp(-D)) / D, the constant-extinction
-//    value at the mean extinction; neglecting k changes E by less than |k| / D^2 < 2e-16 rel.
+//  * constant (k == 0): E = (1 - exp(-D)) / D. (Only exactly: for large D a tiny k still
+//    matters to first order, E ~ 1/A rather than 1/D, a relative change of k / (2D), while the
+//    two forms below stay accurate for any k != 0 down to one ulp of max(A, B).)
 //  * rising (k > 0): completing the square, with h = sqrt(2k), z0 = A / h, z1 = B / h
 //    (z1^2 - z0^2 = D),
 //      E = sqrt(pi) / h (erfcx(z0) - exp(-D) erfcx(z1)),
@@ -46,7 +47,6 @@ namespace vo {
 namespace {
 
 constexpr double kSeriesDepth = 0.25;
-constexpr double kNearConstantRatio = 2e16;  // |k| * this < max(A, B)^2: treat k as 0
 constexpr double kOpaqueDepth = 1e300;
 constexpr double kSqrtPi = 1.77245385090551602729816748334;
 
@@ -65,11 +65,10 @@ double front_series_over_depth(double depth, double kappa) {
     return sum;
 }
 
-// Mean transmittance E of a piece with D >= kSeriesDepth (near constant, rising, falling).
+// Mean transmittance E of a piece with D >= kSeriesDepth (constant, rising, falling).
 double mean_transmittance(double A, double B, double depth, double opacity, double exp_depth) {
     const double k = B - A;
-    const double m = std::max(A, B);
-    if (std::fabs(k) * kNearConstantRatio < m * m) return opacity / depth;
+    if (k == 0) return opacity / depth;
     const double inv_h = 1.0 / std::sqrt(2.0 * std::fabs(k));
     if (k > 0) {
         return kSqrtPi * inv_h * (erfcx_nonneg(A * inv_h) - exp_depth * erfcx_nonneg(B * inv_h));
@@ -132,7 +131,7 @@ const char* to_string(WeightRegime r) {
     switch (r) {
         case WeightRegime::zero: return "zero";
         case WeightRegime::series: return "series";
-        case WeightRegime::near_constant: return "near_constant";
+        case WeightRegime::constant: return "constant";
         case WeightRegime::rising: return "rising";
         case WeightRegime::falling: return "falling";
         case WeightRegime::opaque: return "opaque";
@@ -145,8 +144,8 @@ WeightRegime emission_regime(double A, double B) {
     if (depth == 0) return WeightRegime::zero;
     if (depth < kSeriesDepth) return WeightRegime::series;
     if (!(depth <= kOpaqueDepth)) return WeightRegime::opaque;
-    const double k = B - A, m = std::max(A, B);
-    if (std::fabs(k) * kNearConstantRatio < m * m) return WeightRegime::near_constant;
+    const double k = B - A;
+    if (k == 0) return WeightRegime::constant;
     return k > 0 ? WeightRegime::rising : WeightRegime::falling;
 }
 

@@ -45,11 +45,11 @@ struct EmissionWeights {
 // The regimes of emission_weights (their formulas are in integrator.cpp):
 //  zero           D == 0                                   all zero, exactly
 //  series         0 < D < 0.25                             power series in D and (B-A)/(A+B)
-//  near_constant  D >= 0.25, |B-A| 2e16 < max(A, B)^2      constant-extinction closed form
-//  rising         D >= 0.25, B > A otherwise               scaled erfc (erfcx) form
-//  falling        D >= 0.25, B < A otherwise               Dawson form
+//  constant       D >= 0.25, B == A                        constant-extinction closed form
+//  rising         D >= 0.25, B > A                         scaled erfc (erfcx) form
+//  falling        D >= 0.25, B < A                         Dawson form
 //  opaque         D > 1e300 (or infinite)                  front = opacity = 1, back = 0
-enum class WeightRegime { zero, series, near_constant, rising, falling, opaque };
+enum class WeightRegime { zero, series, constant, rising, falling, opaque };
 const char* to_string(WeightRegime r);
 WeightRegime emission_regime(double depth_front, double depth_back);
 

@@ -156,12 +156,13 @@ TfSample TransferFunction::sample_in(int p, double s) const {
     }
     const ControlPoint& a = points_[static_cast<size_t>(p - 1)];
     const ControlPoint& b = points_[static_cast<size_t>(p)];
-    // Weights in [0, 1], so the result is a convex combination: never negative.
-    double w = (s - a.s) * inv_width_[static_cast<size_t>(p)];
-    w = std::clamp(w, 0.0, 1.0);
-    const double v = 1.0 - w;
-    return TfSample{{v * a.r + w * b.r, v * a.g + w * b.g, v * a.b + w * b.b},
-                    v * a.tau + w * b.tau};
+    // Each weight from its own distance, so both keep full relative accuracy (1 - w would lose
+    // it next to a point); both are >= 0, so the result is never negative.
+    const double x = std::clamp(s, a.s, b.s);
+    const double inv = inv_width_[static_cast<size_t>(p)];
+    const double wb = (x - a.s) * inv, wa = (b.s - x) * inv;
+    return TfSample{{wa * a.r + wb * b.r, wa * a.g + wb * b.g, wa * a.b + wb * b.b},
+                    wa * a.tau + wb * b.tau};
 }
 
 std::vector<double> TransferFunction::breakpoints_between(double sa, double sb) const {

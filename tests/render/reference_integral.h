@@ -77,18 +77,17 @@ inline void reference_piece_colour(const RefPiece& p, Real out[3]) {
         return 2 * level / (p.tau_f + sqrt(p.tau_f * p.tau_f + 2 * slope * level));
     };
     const Real top = D < 120 ? D : Real(120);
+    const GaussLegendre& gl = gauss20();
     Real lo = 0;
     for (Real level = 2;; level += 2) {
         const Real hi = t_at(level < top ? level : top);
-        for (int c = 0; c < 3; ++c) {
-            out[c] += gauss20().integrate(
-                [&](const Real& t) {
-                    const Real u = t / p.l;
-                    const Real tau = p.tau_f + slope * t;
-                    const Real col = p.cf[c] + (p.cb[c] - p.cf[c]) * u;
-                    return col * tau * exp(-(p.tau_f * t + slope * t * t / 2));
-                },
-                lo, hi);
+        const Real mid = (lo + hi) / 2, half = (hi - lo) / 2;
+        for (size_t i = 0; i < gl.x.size(); ++i) {
+            const Real t = mid + half * gl.x[i];
+            const Real u = t / p.l;
+            const Real weight =
+                gl.w[i] * half * (p.tau_f + slope * t) * exp(-(p.tau_f * t + slope * t * t / 2));
+            for (int c = 0; c < 3; ++c) out[c] += weight * (p.cf[c] + (p.cb[c] - p.cf[c]) * u);
         }
         lo = hi;
         if (level >= top) break;
