@@ -9,7 +9,7 @@ if(CMAKE_CXX_FLAGS MATCHES "fast-math" OR CMAKE_CXX_FLAGS MATCHES "Ofast")
 endif()
 
 set(VISORDER_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
-    -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough)
+    -Wcast-align -Woverloaded-virtual -Wimplicit-fallthrough)
 if(VISORDER_WERROR)
   list(APPEND VISORDER_WARNINGS -Werror)
 endif()

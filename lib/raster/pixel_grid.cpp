@@ -1,5 +1,7 @@
 #include "raster/pixel_grid.h"
 
+#include <cmath>
+
 namespace vo {
 
 PixelGrid::PixelGrid(const Camera& cam) : cam_(&cam) {
@@ -21,6 +23,33 @@ double PixelGrid::column_at(double x) const {
 }
 double PixelGrid::row_at(double y) const {
     return (1.0 - y / cam_->scale()) * 0.5 * height() - 0.5;
+}
+
+// The projection of a point with depth z > 1e-6 |p - e| has relative error below ~1e-9 (the
+// depth's absolute error is ~1e-16 |p - e|); widening by 1e-6 (1 + |v|) pixels covers it.
+PixelRect projected_rect(const Camera& cam, const Vec3* pts, int n, bool& exact) {
+    const PixelRect screen{0, 0, cam.width() - 1, cam.height() - 1};
+    exact = false;
+    if (cam.perspective()) {
+        int front = 0, behind = 0;
+        for (int k = 0; k < n; ++k) {
+            double z = cam.depth(pts[k]), margin = 1e-6 * max_abs(pts[k] - cam.eye());
+            front += z > margin, behind += z < -margin;
+        }
+        if (behind == n) return {};
+        if (front < n) return screen;
+    }
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (int k = 0; k < n; ++k) {
+        Vec2 q = cam.project(pts[k]);
+        x0 = std::fmin(x0, q.x), x1 = std::fmax(x1, q.x), y0 = std::fmin(y0, q.y), y1 = std::fmax(y1, q.y);
+    }
+    if (!(x1 - x0 < 1e8 && y1 - y0 < 1e8 && std::fabs(x0) < 1e8 && std::fabs(y0) < 1e8)) return screen;
+    // Pixel i's centre is at i + 0.5: centres in [x0, x1] are i in [x0 - 0.5, x1 - 0.5].
+    auto lo = [](double v) { return static_cast<int>(std::ceil(v - 0.5 - 1e-6 * (1 + std::fabs(v)))); };
+    auto hi = [](double v) { return static_cast<int>(std::floor(v - 0.5 + 1e-6 * (1 + std::fabs(v)))); };
+    exact = true;
+    return PixelRect{lo(x0), lo(y0), hi(x1), hi(y1)}.intersect(screen);
 }
 
 }  // namespace vo

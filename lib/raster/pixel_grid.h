@@ -25,6 +25,13 @@ struct PixelRect {
     }
 };
 
+// A conservative rectangle of the pixel centres the projection of the convex hull of `pts`
+// may cover: the projected points, widened far beyond the projection's rounding, when all lie
+// safely in front of the eye (always, orthographic); then `exact` is true. Near the eye plane
+// it is the whole screen with `exact` false (clip in the image plane instead); empty when
+// all lie safely behind the eye. Approximate, conservative.
+PixelRect projected_rect(const Camera& cam, const Vec3* pts, int n, bool& exact);
+
 class PixelGrid {
 public:
     explicit PixelGrid(const Camera& cam);

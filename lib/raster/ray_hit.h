@@ -1,8 +1,9 @@
 #pragma once
 // Where a pixel ray meets a triangle, in double (approximate): the ray parameter of the hit with
 // the triangle's plane and the linearly interpolated scalar there. The renderer and the oracle
-// both call these, so that for the same ray and triangle they composite bit-identical segments;
-// which triangles a ray meets is decided exactly elsewhere (raster/coverage.h, oracle/).
+// both evaluate exactly these expressions, so that for the same ray and triangle they composite
+// bit-identical segments; which triangles a ray meets is decided exactly elsewhere
+// (raster/coverage.h, oracle/).
 #include "core/vec.h"
 #include "view/view.h"
 
@@ -13,19 +14,38 @@ struct RayHit {
     double s;  // scalar interpolated at the hit
 };
 
-// Approximate: t = N.(a - o) / (N.d) with N = (b - a) x (c - a); the scalar by barycentric
-// weights from the three edge functions det(x - o, y - o, d), normalised by their sum.
+// The parts of the hit computation that depend on the triangle and the ray origin only, so that
+// a perspective renderer prepares them once per triangle; eval(dir) is bit-identical to
+// ray_triangle_hit for the same origin.
+struct PreparedHit {
+    Vec3 n;           // (b - a) x (c - a)
+    double num;       // n . (a - o)
+    Vec3 wa, wb, wc;  // (b - o) x (c - o), (c - o) x (a - o), (a - o) x (b - o)
+    double sa, sb, sc;
+
+    PreparedHit() = default;
+    PreparedHit(const Vec3& o, const Vec3& a, const Vec3& b, const Vec3& c, double sa_, double sb_,
+                double sc_) {
+        n = cross(b - a, c - a);
+        num = dot(n, a - o);
+        Vec3 pa = a - o, pb = b - o, pc = c - o;
+        wa = cross(pb, pc), wb = cross(pc, pa), wc = cross(pa, pb);
+        sa = sa_, sb = sb_, sc = sc_;
+    }
+    // Approximate: t = n.(a - o) / n.d; the scalar by barycentric weights from the three edge
+    // functions det(x - o, y - o, d), normalised by their sum.
+    RayHit eval(const Vec3& d) const {
+        double t = num / dot(n, d);
+        double xa = dot(wa, d), xb = dot(wb, d), xc = dot(wc, d);
+        double sum = xa + xb + xc;
+        double s = sum != 0 ? (xa * sa + xb * sb + xc * sc) / sum : (sa + sb + sc) / 3.0;
+        return {t, s};
+    }
+};
+
 inline RayHit ray_triangle_hit(const Ray& ray, const Vec3& a, const Vec3& b, const Vec3& c,
                                double sa, double sb, double sc) {
-    Vec3 n = cross(b - a, c - a);
-    double t = dot(n, a - ray.origin) / dot(n, ray.dir);
-    Vec3 pa = a - ray.origin, pb = b - ray.origin, pc = c - ray.origin;
-    double wa = dot(cross(pb, pc), ray.dir);  // weight of a: the edge opposite a
-    double wb = dot(cross(pc, pa), ray.dir);
-    double wc = dot(cross(pa, pb), ray.dir);
-    double sum = wa + wb + wc;
-    double s = sum != 0 ? (wa * sa + wb * sb + wc * sc) / sum : (sa + sb + sc) / 3.0;
-    return {t, s};
+    return PreparedHit(ray.origin, a, b, c, sa, sb, sc).eval(ray.dir);
 }
 
 }  // namespace vo

@@ -56,36 +56,6 @@ struct ExteriorPass {
     PixelRect covered;
 };
 
-// A cheap conservative rectangle: the projected vertices when all three lie safely in front of
-// the eye (or always, orthographic), widened far beyond the projection's rounding (relative
-// 1e-15 of the coordinates: we widen by 1e-6 pixel-relative); `exact` false and the whole
-// screen when the triangle nears the eye plane (TriangleScan then clips per tile in the image
-// plane); empty when safely behind it.
-PixelRect cheap_rect(const Camera& cam, const Vec3& a, const Vec3& b, const Vec3& c, bool& exact) {
-    const PixelRect screen{0, 0, cam.width() - 1, cam.height() - 1};
-    exact = false;
-    if (cam.perspective()) {
-        int front = 0, behind = 0;
-        for (const Vec3* p : {&a, &b, &c}) {
-            double z = cam.depth(*p), margin = 1e-6 * max_abs(*p - cam.eye());
-            front += z > margin, behind += z < -margin;
-        }
-        if (behind == 3) return {};
-        if (front < 3) return screen;
-    }
-    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    for (const Vec3* p : {&a, &b, &c}) {
-        Vec2 q = cam.project(*p);
-        x0 = std::fmin(x0, q.x), x1 = std::fmax(x1, q.x), y0 = std::fmin(y0, q.y), y1 = std::fmax(y1, q.y);
-    }
-    if (!(x1 - x0 < 1e8 && y1 - y0 < 1e8 && std::fabs(x0) < 1e8 && std::fabs(y0) < 1e8)) return screen;
-    // Pixel i's centre is at i + 0.5: centres in [x0, x1] are i in [x0 - 0.5, x1 - 0.5].
-    auto lo = [](double v) { return static_cast<int>(std::ceil(v - 0.5 - 1e-6 * (1 + std::fabs(v)))); };
-    auto hi = [](double v) { return static_cast<int>(std::floor(v - 0.5 + 1e-6 * (1 + std::fabs(v)))); };
-    exact = true;
-    return PixelRect{lo(x0), lo(y0), hi(x1), hi(y1)}.intersect(screen);
-}
-
 ExteriorPass exterior_pass(const Topology& topo, const FacePlanes& planes, const Camera& cam,
                            ExactContext& ctx) {
     ExteriorPass pass;
@@ -101,7 +71,8 @@ ExteriorPass exterior_pass(const Topology& topo, const FacePlanes& planes, const
         Sign s = facing(planes.exterior()[k], a, b, c, ctx);
         if (s == Sign::zero) continue;
         bool exact_rect;
-        PixelRect r = cheap_rect(cam, a, b, c, exact_rect);
+        const Vec3 tri[3] = {a, b, c};
+        PixelRect r = projected_rect(cam, tri, 3, exact_rect);
         if (r.empty()) continue;
         pass.faces.push_back({a, b, c, t.cell, static_cast<int32_t>(k), s, r, exact_rect});
         pass.covered.extend(r);

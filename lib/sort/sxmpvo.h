@@ -5,7 +5,7 @@
 // Image-space correct: for every pixel centre, each cell the pixel's ray meets precedes every
 // cell that occludes it along that ray, for meshes whose relations are acyclic; otherwise the
 // cycles are reported with evidence and broken at stated relations.
-#include "sort/face_planes.h"
+#include "raster/face_planes.h"
 #include "sort/sorter.h"
 
 namespace vo {

@@ -27,12 +27,16 @@ struct BruteCheck {
 
 // The ray's parameter interval inside a convex cell (t > 0 for perspective), or empty.
 inline bool clip_cell(const Topology& topo, std::size_t c, const Ray& r, bool perspective,
-                      std::vector<std::array<int32_t, 3>>& tris, double& t0, double& t1, bool& sure) {
+                      std::vector<std::array<int32_t, 3>>& tris, double& t0, double& t1, bool& sure,
+                      int* enter = nullptr, int* leave = nullptr) {
     topo.cell_triangles(c, tris);
     const auto& p = topo.mesh().points;
     t0 = perspective ? 0.0 : -1e300, t1 = 1e300;
     sure = true;
-    for (const auto& t : tris) {
+    if (enter) *enter = -1;
+    if (leave) *leave = -1;
+    for (std::size_t k = 0; k < tris.size(); ++k) {
+        const auto& t = tris[k];
         const Vec3 &a = p[static_cast<std::size_t>(t[0])], &b = p[static_cast<std::size_t>(t[1])], &cc = p[static_cast<std::size_t>(t[2])];
         Vec3 n = cross(b - a, cc - a);
         double num = dot(n, a - r.origin), den = dot(n, r.dir);  // inside: num - t den >= 0
@@ -43,8 +47,13 @@ inline bool clip_cell(const Topology& topo, std::size_t c, const Ray& r, bool pe
             continue;
         }
         double th = num / den;
-        if (den > 0) t1 = std::min(t1, th);
-        else t0 = std::max(t0, th);
+        if (den > 0 && th < t1) {
+            t1 = th;
+            if (leave) *leave = static_cast<int>(k);
+        } else if (den < 0 && th > t0) {
+            t0 = th;
+            if (enter) *enter = static_cast<int>(k);
+        }
     }
     double len = t1 - t0;
     double tol = 1e-9 * (std::fabs(t0) + std::fabs(t1) + 1e-300);

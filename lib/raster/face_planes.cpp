@@ -1,4 +1,4 @@
-#include "sort/face_planes.h"
+#include "raster/face_planes.h"
 
 #include <cmath>
 #include <limits>
