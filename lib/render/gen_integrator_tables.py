@@ -26,8 +26,8 @@ from mpmath import chebyt, cos, erfc, erfi, exp, mp, mpf, pi, sqrt
 
 mp.dps = 50
 INTERVALS = 64
-ERFCX_COEFS = 8
-DAWSON_COEFS = 10
+ERFCX_COEFS = 10
+DAWSON_COEFS = 10  # both tables share one layout
 SERIES_TERMS = 20  # q_0 .. q_19 computed; the code uses at most SERIES_MAX_N + 1 of them
 SERIES_MAX_D = 0.25
 
@@ -77,7 +77,7 @@ def build_table(f, ncoef):
 
 
 def eval_double(rows, x):
-    """Mirrors special_functions.h: y = 4 / (4 + x), row i - 1, t = 2 (64 y - i) - 1."""
+    """Mirrors special_functions.h: y = 4 / (4 + x), row i - 1, t = 2 (64 y - i) - 1, Horner."""
     y = 4.0 / (4.0 + x)
     s = y * INTERVALS
     i = min(int(s), INTERVALS - 1)
@@ -169,17 +169,15 @@ def main():
     out.append("")
     out.append("namespace vo::detail {")
     out.append("")
-    out.append(f"// erfcx on y = 4/(4+x) in [i/64, (i+1)/64], row i-1; worst relative error of the")
-    out.append(f"// double evaluation on [0, 252] found by the generator: {e1:.3g}")
-    out.append(f"const double kErfcxTable[{INTERVALS - 1}][{ERFCX_COEFS}] = {{")
-    for r in erfcx_rows:
-        out.append("    {" + ", ".join(fmt(c) for c in r) + "},")
-    out.append("};")
-    out.append("")
-    out.append(f"// dawson(x)/x, same layout; worst relative error found: {e2:.3g}")
-    out.append(f"const double kDawsonOverXTable[{INTERVALS - 1}][{DAWSON_COEFS}] = {{")
-    for r in dawson_rows:
-        out.append("    {" + ", ".join(fmt(c) for c in r) + "},")
+    out.append("// [0]: erfcx, [1]: dawson(x)/x, on y = 4/(4+x) in [i/64, (i+1)/64], row i-1; worst")
+    out.append(f"// relative error of the double evaluation on [0, 252] found by the generator:")
+    out.append(f"// erfcx {e1:.3g}, dawson(x)/x {e2:.3g}.")
+    out.append(f"const double kErfcxDawsonTable[2][{INTERVALS - 1}][{ERFCX_COEFS}] = {{")
+    for rows in (erfcx_rows, dawson_rows):
+        out.append("  {")
+        for r in rows:
+            out.append("    {" + ", ".join(fmt(c) for c in r) + "},")
+        out.append("  },")
     out.append("};")
     out.append("")
     nmax = len(limits) - 1

@@ -21,8 +21,8 @@
 //  * series (0 < D < 0.25): with kappa = k / (2D) = (B-A)/(A+B) in [-1, 1],
 //      front = D sum_n (-D)^n q_n(kappa),
 //      q_n(kappa) = (1/n!) integral_0^1 (1-u) (1 + kappa (2u-1)) (u + kappa (u^2-u))^n du,
-//    exact rational coefficients (gen_integrator_tables.py), truncated after the first N with
-//    tail below 2^-56 relative (N <= 11; N = 0 for D < 1.7e-17), and back = opacity - front with
+//    exact rational coefficients (gen_integrator_tables.py), truncated after q_N, N in {4, 7, 9,
+//    11}, the first of these whose tail is below 2^-56 relative for D, and back = opacity - front with
 //    opacity = -expm1(-D); front / opacity and back / opacity lie in [1/3, 2/3] here, so the
 //    subtraction loses at most a factor 3. The closed forms below would cancel like 1/D^2.
 //  * constant (k == 0): E = (1 - exp(-D)) / D. (Only exactly: for large D a tiny k still
@@ -32,14 +32,19 @@
 //    (z1^2 - z0^2 = D),
 //      E = sqrt(pi) / h (erfcx(z0) - exp(-D) erfcx(z1)),
 //    no overflow (erfcx <= 1 for z >= 0) and no cancellation for D >= 0.25: erfcx is
-//    decreasing and z1 > z0, so the difference keeps at least 1 - exp(-D) of its first term.
+//    decreasing and z1 > z0, so the difference keeps at least 1 - exp(-D) > 0.22 of its first
+//    term (condition number below 9; measured below 3.1).
 //  * falling (k < 0): tau decreases, the quadratic term has the other sign, and with
 //    h = sqrt(-2k), y0 = A / h > y1 = B / h (y0^2 - y1^2 = D),
 //      E = 2 / h (dawson(y0) - exp(-D) dawson(y1)),
-//    whose condition number stays below 5 for D >= 0.25 (measured on a dense grid of A, B/A).
+//    whose condition number stays below 9 for D >= 0.25 (measured on a dense grid of A, B/A
+//    with mpmath; the worst is near D = 0.29, B/A = 0.93).
 //  In the last three, front = 1 - E and back = E - exp(-D) lose at most a factor ~7 at
-//  D = 0.25 (E <= 0.94, E - exp(-D) >= E / 7) and nothing for large D; exp(-D) may underflow
-//  to 0 (D > 745), which is then exact to double precision.
+//  D = 0.25 (E <= 0.94, E - exp(-D) >= E / 7) and nothing for large D; opacity = 1 - exp(-D)
+//  loses at most 2 bits (exp(-D) <= 0.78); exp(-D) may underflow to 0 (D > 745), which is then
+//  exact to double precision. Altogether the error grows like 1 / D^2 towards the seam at 0.25:
+//  measured below 1.5e-14 there, ~1e-15 from D = 1 on, against 1e-16 for the series.
+//  erfcx / dawson: render/special_functions.h (tables, relative error < 1.2e-15).
 //  * opaque (D > 1e300, also infinite): the limit front = opacity = 1, back = 0.
 
 namespace vo {
@@ -50,30 +55,43 @@ constexpr double kSeriesDepth = 0.25;
 constexpr double kOpaqueDepth = 1e300;
 constexpr double kSqrtPi = 1.77245385090551602729816748334;
 
-// front / D from the series, truncated at the first order accurate for D.
+// front / D from the series truncated after q_N; fully unrolled for a fixed N, so that the
+// only data-dependent branch is the choice of N below.
+template <int N>
 double front_series_over_depth(double depth, double kappa) {
-    int order = 0;
-    while (depth > detail::kFrontSeriesMaxDepth[order]) ++order;
-    VO_DCHECK(order <= detail::kFrontSeriesMaxOrder);
     double sum = 0;
-    for (int n = order; n >= 0; --n) {
+#pragma GCC unroll 16
+    for (int n = N; n >= 0; --n) {
         const double* q = detail::kFrontSeries + n * (n + 3) / 2;
         double p = q[n + 1];
+#pragma GCC unroll 16
         for (int j = n; j >= 0; --j) p = p * kappa + q[j];
         sum = sum * -depth + p;
     }
     return sum;
 }
 
-// Mean transmittance E of a piece with D >= kSeriesDepth (constant, rising, falling).
+// Four truncation orders (4, 7, 9, 11), each used up to the depth where it is accurate.
+double front_series(double depth, double kappa) {
+    static_assert(detail::kFrontSeriesMaxOrder == 11);
+    const double* limit = detail::kFrontSeriesMaxDepth;
+    if (depth <= limit[4]) return front_series_over_depth<4>(depth, kappa);
+    if (depth <= limit[7]) return front_series_over_depth<7>(depth, kappa);
+    if (depth <= limit[9]) return front_series_over_depth<9>(depth, kappa);
+    return front_series_over_depth<11>(depth, kappa);
+}
+
+// Mean transmittance E of a piece with D >= kSeriesDepth (constant, rising, falling). The
+// rising and falling forms share one code path (no branch on the sign of k).
 double mean_transmittance(double A, double B, double depth, double opacity, double exp_depth) {
     const double k = B - A;
     if (k == 0) return opacity / depth;
+    const bool falling = k < 0;
     const double inv_h = 1.0 / std::sqrt(2.0 * std::fabs(k));
-    if (k > 0) {
-        return kSqrtPi * inv_h * (erfcx_nonneg(A * inv_h) - exp_depth * erfcx_nonneg(B * inv_h));
-    }
-    return 2.0 * inv_h * (dawson_nonneg(A * inv_h) - exp_depth * dawson_nonneg(B * inv_h));
+    const double f0 = erfcx_or_dawson(falling, A * inv_h);
+    const double f1 = erfcx_or_dawson(falling, B * inv_h);
+    const double d = static_cast<double>(falling);  // 2 or sqrt(pi) without a branch (exact)
+    return (d * 2.0 + (1.0 - d) * kSqrtPi) * inv_h * (f0 - exp_depth * f1);
 }
 
 SegmentRGBA constant_segment(const TfSample& f, double length) {
@@ -93,18 +111,18 @@ SegmentRGBA one_piece(const TfSample& f, const TfSample& b, double length) {
 template <typename Piece>
 void for_each_piece(const TransferFunction& tf, double s0, double s1, double length,
                     Piece&& piece) {
-    const int n = tf.size();
     const bool up = s0 < s1;
-    int p = up ? tf.count_at_or_below(s0) : tf.count_below(s0);
+    int p = tf.interval_toward(s0, up);
     double sa = s0;
     TfSample fa = tf.sample_in(p, s0);
     for (;;) {
-        const bool last = up ? (p == n || s1 <= tf.point_s(p)) : (p == 0 || s1 >= tf.point_s(p - 1));
-        const double sb = last ? s1 : tf.point_s(up ? p : p - 1);
+        const double end = up ? tf.interval_hi(p) : tf.interval_lo(p);
+        const bool last = up ? s1 <= end : s1 >= end;
+        const double sb = last ? s1 : end;
         const TfSample fb = tf.sample_in(p, sb);
         const double l = last && sa == s0 ? length : length * ((sb - sa) / (s1 - s0));
         if (!piece(l, fa, fb) || last) return;
-        p = up ? tf.count_at_or_below(sb) : tf.count_below(sb);
+        p = tf.interval_toward(sb, up);
         sa = sb;
         fa = tf.sample_in(p, sb);
     }
@@ -154,13 +172,14 @@ EmissionWeights emission_weights(double A, double B) {
     const double depth = 0.5 * (A + B);
     if (depth == 0) return {};
     if (depth < kSeriesDepth) {
-        const double front = depth * front_series_over_depth(depth, (B - A) / (A + B));
+        const double front = depth * front_series(depth, (B - A) / (A + B));
         const double opacity = -std::expm1(-depth);
         return {front, opacity - front, opacity};
     }
     if (!(depth <= kOpaqueDepth)) return {1, 0, 1};
     const double exp_depth = std::exp(-depth);
-    const double opacity = depth < 1 ? -std::expm1(-depth) : 1.0 - exp_depth;
+    // 1 - exp(-D) loses at most 2 bits for D >= 0.25 (exp(-D) <= 0.78); one call, no branch.
+    const double opacity = 1.0 - exp_depth;
     const double e = mean_transmittance(A, B, depth, opacity, exp_depth);
     return {1.0 - e, e - exp_depth, opacity};
 }
@@ -170,9 +189,8 @@ SegmentRGBA integrate_segment(const TransferFunction& tf, double s0, double s1, 
     if (length == 0) return {};
     if (s0 == s1) return constant_segment(tf.sample(s0), length);
     // The common case first: s0 and s1 in one interval of the transfer function.
-    const int p = s0 < s1 ? tf.count_at_or_below(s0) : tf.count_below(s0);
-    const bool one = s0 < s1 ? (p == tf.size() || s1 <= tf.point_s(p))
-                             : (p == 0 || s1 >= tf.point_s(p - 1));
+    const int p = tf.interval_toward(s0, s0 < s1);
+    const bool one = (s1 >= tf.interval_lo(p)) & (s1 <= tf.interval_hi(p));
     if (one) return one_piece(tf.sample_in(p, s0), tf.sample_in(p, s1), length);
     return multi_piece(tf, s0, s1, length);
 }

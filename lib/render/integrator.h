@@ -9,10 +9,14 @@
 // linear piece in closed form (see emission_weights), compositing the pieces front to back.
 // A renderer composites segments back to front: C = C_seg + (1 - a_seg) C (see over()).
 //
-// Accuracy (measured by tests/render/integrator_test.cpp against a 50-digit quadrature, over
-// piece optical depths 1e-12 .. 1e4, every regime and the seams between them): relative error
-// per component below 1e-13 in the worst case measured (most inputs near 1e-15); no NaN or Inf
-// for finite inputs. "Exact" below means exact for the model up to this rounding.
+// Accuracy (measured by tests/render/integrator_*_test.cpp against a 50-digit quadrature, over
+// piece optical depths 1e-300 .. 1e4, every regime and both sides of every seam): relative
+// error per component at most 1.5e-14 (series regime ~1e-15, closed forms ~1e-15 for D >= 1,
+// rising towards 1.5e-14 at the seam D = 0.25); no NaN or Inf for finite inputs. "Exact" below
+// means exact for the model up to this rounding.
+//
+// Cost (bench/integrator_bench.cpp, one core of the 2.6 GHz build machine, shared): one piece
+// 27 ns (D ~ 1e-3) to 45 ns (D ~ 0.1 .. 100); two pieces 70 .. 115 ns.
 #include <string>
 #include <string_view>
 

@@ -3,9 +3,9 @@
 // integrator_tables.cpp (see the script for what each table is and how it was checked).
 namespace vo::detail {
 
-// erfcx and dawson(x)/x: 63 intervals of y = 4 / (4 + x), monomial coefficients in t in [-1, 1].
-extern const double kErfcxTable[63][8];
-extern const double kDawsonOverXTable[63][10];
+// [0] erfcx, [1] dawson(x)/x: 63 intervals of y = 4 / (4 + x), monomial coefficients in
+// t in [-1, 1].
+extern const double kErfcxDawsonTable[2][63][10];
 
 // Small optical depth series of the front emission weight: q_0 .. q_N packed (q_n has n + 2
 // coefficients, kappa^0 first, starting at n (n + 3) / 2), and the depth up to which the

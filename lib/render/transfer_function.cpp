@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "core/check.h"
@@ -84,6 +85,9 @@ TransferFunction::TransferFunction(std::vector<ControlPoint> points, const std::
         if (i > 0 && points_[i].s > points_[i - 1].s)
             inv_width_[i] = 1.0 / (points_[i].s - points_[i - 1].s);
     }
+    s_ext_.push_back(-std::numeric_limits<double>::infinity());
+    s_ext_.insert(s_ext_.end(), s_.begin(), s_.end());
+    s_ext_.push_back(std::numeric_limits<double>::infinity());
 }
 
 TransferFunction TransferFunction::from_json(const Json& j, const std::string& source) {
@@ -147,24 +151,6 @@ int TransferFunction::count_below(double s) const {
     return static_cast<int>(std::lower_bound(s_.begin(), s_.end(), s) - s_.begin());
 }
 
-TfSample TransferFunction::sample_in(int p, double s) const {
-    const int n = size();
-    VO_DCHECK(p >= 0 && p <= n);
-    if (p == 0 || p == n || inv_width_[static_cast<size_t>(p)] == 0) {
-        const ControlPoint& c = points_[static_cast<size_t>(p == 0 ? 0 : p - 1)];
-        return TfSample{{c.r, c.g, c.b}, c.tau};
-    }
-    const ControlPoint& a = points_[static_cast<size_t>(p - 1)];
-    const ControlPoint& b = points_[static_cast<size_t>(p)];
-    // Each weight from its own distance, so both keep full relative accuracy (1 - w would lose
-    // it next to a point); both are >= 0, so the result is never negative.
-    const double x = std::clamp(s, a.s, b.s);
-    const double inv = inv_width_[static_cast<size_t>(p)];
-    const double wb = (x - a.s) * inv, wa = (b.s - x) * inv;
-    return TfSample{{wa * a.r + wb * b.r, wa * a.g + wb * b.g, wa * a.b + wb * b.b},
-                    wa * a.tau + wb * b.tau};
-}
-
 std::vector<double> TransferFunction::breakpoints_between(double sa, double sb) const {
     std::vector<double> out;
     const double lo = std::min(sa, sb), hi = std::max(sa, sb);
@@ -178,6 +164,9 @@ std::vector<double> TransferFunction::breakpoints_between(double sa, double sb) 
 void TransferFunction::validate() const {
     VO_CHECK(!points_.empty());
     VO_CHECK(s_.size() == points_.size() && inv_width_.size() == points_.size() + 1);
+    VO_CHECK(s_ext_.size() == points_.size() + 2 && s_ext_.front() < s_.front() &&
+             s_ext_.back() > s_.back());
+    VO_CHECK(inv_width_.front() == 0 && inv_width_.back() == 0);
     double mt = 0;
     for (size_t i = 0; i < points_.size(); ++i) {
         const ControlPoint& p = points_[i];

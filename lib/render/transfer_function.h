@@ -72,6 +72,13 @@ public:
     int count_at_or_below(double s) const;
     // ... and with s_p < s (the interval holding s from the left).
     int count_below(double s) const;
+    // The interval holding s on the side a ray travels into: count_at_or_below(s) when the
+    // scalar increases along the ray (up), count_below(s) otherwise. Branch-free for small
+    // transfer functions.
+    int interval_toward(double s, bool up) const;
+    // The ends of interval p: s_{p-1} and s_p, -inf and +inf for the clamped outer intervals.
+    double interval_lo(int p) const { return s_ext_[static_cast<size_t>(p)]; }
+    double interval_hi(int p) const { return s_ext_[static_cast<size_t>(p) + 1]; }
     double point_s(int i) const { return s_[static_cast<size_t>(i)]; }
     // The function of interval p evaluated at s (s clamped to the interval's closure).
     TfSample sample_in(int p, double s) const;
@@ -79,7 +86,8 @@ public:
 private:
     std::vector<ControlPoint> points_;
     std::vector<double> s_;          // points_[i].s, contiguous for the searches
-    std::vector<double> inv_width_;  // inv_width_[p] = 1 / (s_p - s_{p-1}), 0 for a jump
+    std::vector<double> s_ext_;      // -inf, s_0 .. s_{n-1}, +inf
+    std::vector<double> inv_width_;  // 1 / (s_p - s_{p-1}), 0 for a jump and for p = 0, n
     double max_tau_ = 0;
     std::string name_;
 };
@@ -98,5 +106,34 @@ TransferFunction grey_ramp_tf(double smin, double smax, double tau_max = 1.0);
 TransferFunction helix_two_tone_tf(double tau_inner = 4.0, double tau_outer = 1.0);
 // By name: "default", "grey", "helix" (helix ignores the range). Throws UsageError otherwise.
 TransferFunction preset_tf(std::string_view name, double smin, double smax, double tau_max = 1.0);
+
+// ---- inline: the integrator calls these once or twice per fragment -------------------------
+
+inline int TransferFunction::interval_toward(double s, bool up) const {
+    if (s_.size() > 16) return up ? count_at_or_below(s) : count_below(s);
+    int at_or_below = 0, below = 0;
+    for (double v : s_) {
+        at_or_below += v <= s;
+        below += v < s;
+    }
+    return up ? at_or_below : below;
+}
+
+inline TfSample TransferFunction::sample_in(int p, double s) const {
+    const size_t i = static_cast<size_t>(p);
+    const double inv = inv_width_[i];  // 0 for the outer intervals and for jumps
+    if (inv == 0) {
+        const ControlPoint& c = points_[p == 0 ? 0 : i - 1];
+        return TfSample{{c.r, c.g, c.b}, c.tau};
+    }
+    const ControlPoint& a = points_[i - 1];
+    const ControlPoint& b = points_[i];
+    // Each weight from its own distance, so both keep full relative accuracy (1 - w would lose
+    // it next to a point); both are >= 0, so the result is never negative.
+    const double x = s < a.s ? a.s : (s > b.s ? b.s : s);
+    const double wb = (x - a.s) * inv, wa = (b.s - x) * inv;
+    return TfSample{{wa * a.r + wb * b.r, wa * a.g + wb * b.g, wa * a.b + wb * b.b},
+                    wa * a.tau + wb * b.tau};
+}
 
 }  // namespace vo
