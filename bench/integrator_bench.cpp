@@ -1,14 +1,14 @@
 // ns per segment of the segment integrators (render/integrator.h) at several optical depths.
-// The reported time per iteration is the time per segment. Each benchmark cycles through 4096 prepared random segments (seeded), so that branch
-// prediction and constant folding cannot fake the common case.
-#include <benchmark/benchmark.h>
+// The reported time per iteration is the time per segment. Each benchmark cycles through 4096
+// prepared random segments (seeded), so that branch prediction and constant folding cannot fake the
+// common case.
+#include "render/integrator.h"
 
+#include <benchmark/benchmark.h>
 #include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
-
-#include "render/integrator.h"
 
 namespace {
 
@@ -26,7 +26,7 @@ std::vector<Segment> make_segments(double depth, bool one_piece) {
     for (int i = 0; i < 4096; ++i) {
         double s0 = lo(rng), s1 = one_piece ? lo(rng) : hi(rng);
         if (i % 2) std::swap(s0, s1);
-        const double mean_tau = 0.1 + 0.45 * (s0 + s1);  // tau(s) ~ 0.1 + 0.9 s below 0.5
+        const double mean_tau = 0.1 + 0.45 * (s0 + s1); // tau(s) ~ 0.1 + 0.9 s below 0.5
         out.push_back({s0, s1, depth * jitter(rng) / mean_tau});
     }
     return out;
@@ -37,8 +37,7 @@ const vo::TransferFunction& tf() {
     return f;
 }
 
-void run(benchmark::State& state, const vo::Integrator& integrator, double depth,
-         bool one_piece) {
+void run(benchmark::State& state, const vo::Integrator& integrator, double depth, bool one_piece) {
     const std::vector<Segment> segs = make_segments(depth, one_piece);
     size_t i = 0;
     for (auto _ : state) {
@@ -85,6 +84,6 @@ BENCHMARK(BM_PiecewiseConstant)->DenseRange(-3, 2);
 BENCHMARK(BM_Riemann8)->DenseRange(-3, 2);
 BENCHMARK(BM_Riemann64)->DenseRange(-3, 2);
 
-}  // namespace
+} // namespace
 
 BENCHMARK_MAIN();

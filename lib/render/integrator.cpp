@@ -1,13 +1,13 @@
 #include "render/integrator.h"
 
-#include <algorithm>
-#include <charconv>
-#include <cmath>
-
 #include "core/check.h"
 #include "core/error.h"
 #include "render/integrator_tables.h"
 #include "render/special_functions.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
 
 // Derivation (SPEC §4; HARD-PARTS §8). On one piece, in the unit variable u = t / l,
 //   tau(u) = A (1-u) + B u,  T(u) = integral_0^u tau = A u + k u^2 / 2,  k = B - A,
@@ -22,9 +22,9 @@
 //      front = D sum_n (-D)^n q_n(kappa),
 //      q_n(kappa) = (1/n!) integral_0^1 (1-u) (1 + kappa (2u-1)) (u + kappa (u^2-u))^n du,
 //    exact rational coefficients (gen_integrator_tables.py), truncated after q_N, N in {4, 7, 9,
-//    11}, the first of these whose tail is below 2^-56 relative for D, and back = opacity - front with
-//    opacity = -expm1(-D); front / opacity and back / opacity lie in [1/3, 2/3] here, so the
-//    subtraction loses at most a factor 3. The closed forms below would cancel like 1/D^2.
+//    11}, the first of these whose tail is below 2^-56 relative for D, and back = opacity - front
+//    with opacity = -expm1(-D); front / opacity and back / opacity stay near [1/3, 2/3] here
+//    (exactly so as D -> 0), so the subtraction loses at most a factor ~3. The closed forms below would cancel like 1/D^2.
 //  * constant (k == 0): E = (1 - exp(-D)) / D. (Only exactly: for large D a tiny k still
 //    matters to first order, E ~ 1/A rather than 1/D, a relative change of k / (2D), while the
 //    two forms below stay accurate for any k != 0 down to one ulp of max(A, B).)
@@ -43,7 +43,7 @@
 //  D = 0.25 (E <= 0.94, E - exp(-D) >= E / 7) and nothing for large D; opacity = 1 - exp(-D)
 //  loses at most 2 bits (exp(-D) <= 0.78); exp(-D) may underflow to 0 (D > 745), which is then
 //  exact to double precision. Altogether the error grows like 1 / D^2 towards the seam at 0.25:
-//  measured below 1.5e-14 there, ~1e-15 from D = 1 on, against 1e-16 for the series.
+//  measured below 1.5e-14 there and ~1e-15 from D = 1 on; the series stays below 1e-15.
 //  erfcx / dawson: render/special_functions.h (tables, relative error < 1.2e-15).
 //  * opaque (D > 1e300, also infinite): the limit front = opacity = 1, back = 0.
 
@@ -90,7 +90,7 @@ double mean_transmittance(double A, double B, double depth, double opacity, doub
     const double inv_h = 1.0 / std::sqrt(2.0 * std::fabs(k));
     const double f0 = erfcx_or_dawson(falling, A * inv_h);
     const double f1 = erfcx_or_dawson(falling, B * inv_h);
-    const double d = static_cast<double>(falling);  // 2 or sqrt(pi) without a branch (exact)
+    const double d = static_cast<double>(falling); // 2 or sqrt(pi) without a branch (exact)
     return (d * 2.0 + (1.0 - d) * kSqrtPi) * inv_h * (f0 - exp_depth * f1);
 }
 
@@ -112,6 +112,9 @@ template <typename Piece>
 void for_each_piece(const TransferFunction& tf, double s0, double s1, double length,
                     Piece&& piece) {
     const bool up = s0 < s1;
+    // Piece length = length * (sb - sa) / (s1 - s0); with halved scalars if s1 - s0 overflows.
+    const double h = std::isfinite(s1 - s0) ? 1.0 : 0.5;
+    const double inv_ds = 1.0 / (h * s1 - h * s0);
     int p = tf.interval_toward(s0, up);
     double sa = s0;
     TfSample fa = tf.sample_in(p, s0);
@@ -120,7 +123,7 @@ void for_each_piece(const TransferFunction& tf, double s0, double s1, double len
         const bool last = up ? s1 <= end : s1 >= end;
         const double sb = last ? s1 : end;
         const TfSample fb = tf.sample_in(p, sb);
-        const double l = last && sa == s0 ? length : length * ((sb - sa) / (s1 - s0));
+        const double l = last && sa == s0 ? length : length * ((h * sb - h * sa) * inv_ds);
         if (!piece(l, fa, fb) || last) return;
         p = tf.interval_toward(sb, up);
         sa = sb;
@@ -138,21 +141,27 @@ SegmentRGBA multi_piece(const TransferFunction& tf, double s0, double s1, double
         g += att * (f.c.g * w.front + k.c.g * w.back);
         b += att * (f.c.b * w.front + k.c.b * w.back);
         depth += 0.5 * (A + B);
-        return att > 0;  // once the transmittance underflows, nothing behind can show
+        return att > 0; // once the transmittance underflows, nothing behind can show
     });
     return {r, g, b, -std::expm1(-depth)};
 }
 
-}  // namespace
+} // namespace
 
 const char* to_string(WeightRegime r) {
     switch (r) {
-        case WeightRegime::zero: return "zero";
-        case WeightRegime::series: return "series";
-        case WeightRegime::constant: return "constant";
-        case WeightRegime::rising: return "rising";
-        case WeightRegime::falling: return "falling";
-        case WeightRegime::opaque: return "opaque";
+    case WeightRegime::zero:
+        return "zero";
+    case WeightRegime::series:
+        return "series";
+    case WeightRegime::constant:
+        return "constant";
+    case WeightRegime::rising:
+        return "rising";
+    case WeightRegime::falling:
+        return "falling";
+    case WeightRegime::opaque:
+        return "opaque";
     }
     return "?";
 }
@@ -207,10 +216,11 @@ SegmentRGBA integrate_riemann(const TransferFunction& tf, double s0, double s1, 
     VO_CHECK(std::isfinite(s0) && std::isfinite(s1) && std::isfinite(length) && length >= 0);
     VO_CHECK(steps >= 1 && steps <= Integrator::kMaxSteps);
     if (length == 0) return {};
-    const double dt = length / steps, ds = s1 - s0;
+    const double dt = length / steps;
     double r = 0, g = 0, b = 0, transmittance = 1, depth = 0;
     for (int i = 0; i < steps; ++i) {
-        const TfSample f = tf.sample(s0 + ((i + 0.5) / steps) * ds);
+        const double w = (i + 0.5) / steps;
+        const TfSample f = tf.sample((1.0 - w) * s0 + w * s1); // no overflow of s1 - s0
         const double d = f.tau * dt;
         const double alpha = -std::expm1(-d);
         r += transmittance * f.c.r * alpha;
@@ -247,9 +257,12 @@ XraySegment xray_segment(const TransferFunction& tf, double s0, double s1, doubl
 
 const char* to_string(IntegratorKind k) {
     switch (k) {
-        case IntegratorKind::exact: return "exact";
-        case IntegratorKind::piecewise_constant: return "piecewise_constant";
-        case IntegratorKind::riemann: return "riemann";
+    case IntegratorKind::exact:
+        return "exact";
+    case IntegratorKind::piecewise_constant:
+        return "piecewise_constant";
+    case IntegratorKind::riemann:
+        return "riemann";
     }
     return "?";
 }
@@ -257,10 +270,12 @@ const char* to_string(IntegratorKind k) {
 SegmentRGBA Integrator::operator()(const TransferFunction& tf, double s0, double s1,
                                    double length) const {
     switch (kind) {
-        case IntegratorKind::exact: return integrate_segment(tf, s0, s1, length);
-        case IntegratorKind::piecewise_constant:
-            return integrate_piecewise_constant(tf, s0, s1, length);
-        case IntegratorKind::riemann: return integrate_riemann(tf, s0, s1, length, steps);
+    case IntegratorKind::exact:
+        return integrate_segment(tf, s0, s1, length);
+    case IntegratorKind::piecewise_constant:
+        return integrate_piecewise_constant(tf, s0, s1, length);
+    case IntegratorKind::riemann:
+        return integrate_riemann(tf, s0, s1, length, steps);
     }
     VO_CHECK_MSG(false, "unknown integrator kind");
     return {};
@@ -285,16 +300,15 @@ Integrator Integrator::parse(std::string_view text, const std::string& source) {
         const std::string_view digits = text.substr(prefix.size());
         int n = 0;
         auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
-        if (ec == std::errc() && end == digits.data() + digits.size() && n >= 1 &&
-            n <= kMaxSteps)
+        if (ec == std::errc() && end == digits.data() + digits.size() && n >= 1 && n <= kMaxSteps)
             return {IntegratorKind::riemann, n};
-        throw InputError(source, "", "riemann needs a step count in [1, " +
-                                         std::to_string(kMaxSteps) + "], found '" +
-                                         std::string(digits) + "'");
+        throw InputError(source, "",
+                         "riemann needs a step count in [1, " + std::to_string(kMaxSteps) +
+                             "], found '" + std::string(digits) + "'");
     }
     throw InputError(source, "",
                      "unknown integrator '" + std::string(text) +
                          "' (expected exact, piecewise_constant or riemann:N)");
 }
 
-}  // namespace vo
+} // namespace vo

@@ -17,10 +17,10 @@
 //
 // Cost (bench/integrator_bench.cpp, one core of the 2.6 GHz build machine, shared): one piece
 // 27 ns (D ~ 1e-3) to 45 ns (D ~ 0.1 .. 100); two pieces 70 .. 115 ns.
+#include "render/transfer_function.h"
+
 #include <string>
 #include <string_view>
-
-#include "render/transfer_function.h"
 
 namespace vo {
 
@@ -82,12 +82,12 @@ const char* to_string(IntegratorKind k);
 // One signature for all integrators, so that a renderer can take any of them.
 struct Integrator {
     IntegratorKind kind = IntegratorKind::exact;
-    int steps = 1;  // riemann only: 1 .. kMaxSteps
+    int steps = 1; // riemann only: 1 .. kMaxSteps
 
     static constexpr int kMaxSteps = 1 << 20;
 
     SegmentRGBA operator()(const TransferFunction& tf, double s0, double s1, double length) const;
-    void validate() const;  // VO_CHECK: steps in range
+    void validate() const; // VO_CHECK: steps in range
     // "exact", "piecewise_constant" or "riemann:N"; parse() is the inverse and throws
     // InputError(source, "", what) on anything else.
     std::string name() const;
@@ -102,14 +102,16 @@ struct Integrator {
 // (closed form per piece with non-negative terms: l (c_f t_f / 3 + (c_f t_b + c_b t_f) / 6 +
 // c_b t_b / 3)).
 struct XraySegment {
-    double r = 0, g = 0, b = 0;  // integral of c tau
-    double depth = 0;            // integral of tau
+    double r = 0, g = 0, b = 0; // integral of c tau
+    double depth = 0;           // integral of tau
 };
 XraySegment xray_segment(const TransferFunction& tf, double s0, double s1, double length);
 
 // Maximum intensity projection: the scalar is linear along a segment, so its maximum is at an
 // end. Exact. A renderer keeps the largest value per pixel and maps it through the transfer
 // function's colour at the end.
-inline double max_scalar_on_segment(double s0, double s1) { return s0 < s1 ? s1 : s0; }
+inline double max_scalar_on_segment(double s0, double s1) {
+    return s0 < s1 ? s1 : s0;
+}
 
-}  // namespace vo
+} // namespace vo

@@ -14,4 +14,4 @@ inline constexpr int kFrontSeriesMaxOrder = 11;
 extern const double kFrontSeries[];
 extern const double kFrontSeriesMaxDepth[kFrontSeriesMaxOrder + 1];
 
-}  // namespace vo::detail
+} // namespace vo::detail

@@ -8,9 +8,9 @@
 //   dawson(x) = exp(-x^2) integral_0^x exp(t^2) dt     (~ x at 0, ~ 1 / (2x) at infinity)
 //
 // Method: on [0, 252) a piecewise polynomial in y = 4 / (4 + x), 63 intervals of width 1/64
-// (coefficient tables in integrator_tables.cpp, one layout for both); dawson is tabulated as dawson(x) / x so that
-// it keeps full relative accuracy near 0. On [252, inf] the asymptotic series in
-// v = 1 / (2 x^2) <= 7.9e-6, truncated after the v^3 term (the next term is below 4e-19).
+// (coefficient tables in integrator_tables.cpp, one layout for both); dawson is tabulated as
+// dawson(x) / x so that it keeps full relative accuracy near 0. On [252, inf] the asymptotic series
+// in v = 1 / (2 x^2) <= 7.9e-6, truncated after the v^3 term (the next term is below 4e-19).
 #include "render/integrator_tables.h"
 
 namespace vo {
@@ -24,7 +24,7 @@ inline double special_table_eval(const double (*table)[10], double x) {
     const double y = 4.0 / (4.0 + x);
     const double s = y * 64.0;
     int i = static_cast<int>(s);
-    if (i > 63) i = 63;  // x == 0
+    if (i > 63) i = 63; // x == 0
     const double t = (s - i) * 2.0 - 1.0;
     const double* c = table[i - 1];
     double p = c[9];
@@ -38,9 +38,10 @@ inline double special_asymptotic(bool dawson, double x) {
     const double r = 1.0 / x;
     const double v = 0.5 * r * r;
     const double sg = dawson ? 1.0 : -1.0;
-    return (dawson ? 0.5 : kInvSqrtPi) * r * (1.0 + sg * v * (1.0 + sg * v * (3.0 + sg * v * 15.0)));
+    return (dawson ? 0.5 : kInvSqrtPi) * r *
+           (1.0 + sg * v * (1.0 + sg * v * (3.0 + sg * v * 15.0)));
 }
-}  // namespace detail
+} // namespace detail
 
 // dawson ? dawson(x) : erfcx(x), for x >= 0, without a branch between the two on the common
 // path (the integrator picks one per piece by the sign of the extinction slope).
@@ -54,9 +55,13 @@ inline double erfcx_or_dawson(bool dawson, double x) {
 }
 
 // exp(x^2) erfc(x) for x >= 0 (approximate, relative error < 1.2e-15).
-inline double erfcx_nonneg(double x) { return erfcx_or_dawson(false, x); }
+inline double erfcx_nonneg(double x) {
+    return erfcx_or_dawson(false, x);
+}
 
 // Dawson's integral for x >= 0 (approximate, relative error < 1.2e-15).
-inline double dawson_nonneg(double x) { return erfcx_or_dawson(true, x); }
+inline double dawson_nonneg(double x) {
+    return erfcx_or_dawson(true, x);
+}
 
-}  // namespace vo
+} // namespace vo

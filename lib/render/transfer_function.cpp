@@ -1,14 +1,14 @@
 #include "render/transfer_function.h"
 
+#include "core/check.h"
+#include "core/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
-
-#include "core/check.h"
-#include "core/error.h"
 
 namespace vo {
 
@@ -20,7 +20,9 @@ std::string num(double v) {
     return buf;
 }
 
-std::string point_where(size_t i) { return "point " + std::to_string(i); }
+std::string point_where(size_t i) {
+    return "point " + std::to_string(i);
+}
 
 // Input checks of one point and of its order after the previous ones (SPEC §4).
 void check_point(const std::vector<ControlPoint>& pts, size_t i, const std::string& source) {
@@ -37,8 +39,7 @@ void check_point(const std::vector<ControlPoint>& pts, size_t i, const std::stri
                              std::string("colour ") + names[k] + " = " + num(v[k]) +
                                  " is outside [0, 1]");
     }
-    if (p.tau < 0)
-        throw InputError(source, point_where(i), "negative tau " + num(p.tau));
+    if (p.tau < 0) throw InputError(source, point_where(i), "negative tau " + num(p.tau));
     if (i == 0) return;
     if (p.s < pts[i - 1].s)
         throw InputError(source, point_where(i),
@@ -46,8 +47,7 @@ void check_point(const std::vector<ControlPoint>& pts, size_t i, const std::stri
                              ": points must be sorted by s");
     if (i >= 2 && p.s == pts[i - 2].s)
         throw InputError(source, point_where(i),
-                         "more than two points at s = " + num(p.s) +
-                             " (a jump takes exactly two)");
+                         "more than two points at s = " + num(p.s) + " (a jump takes exactly two)");
 }
 
 ControlPoint point_from_json(const Json& e, size_t i, const std::string& source) {
@@ -58,8 +58,7 @@ ControlPoint point_from_json(const Json& e, size_t i, const std::string& source)
     const Json::Array& a = e.as_array();
     if (a.size() != 5)
         throw InputError(source, point_where(i),
-                         "expected 5 numbers [s, r, g, b, tau], found " +
-                             std::to_string(a.size()));
+                         "expected 5 numbers [s, r, g, b, tau], found " + std::to_string(a.size()));
     double v[5];
     for (size_t k = 0; k < 5; ++k) {
         if (!a[k].is_number())
@@ -71,7 +70,7 @@ ControlPoint point_from_json(const Json& e, size_t i, const std::string& source)
     return ControlPoint{v[0], v[1], v[2], v[3], v[4]};
 }
 
-}  // namespace
+} // namespace
 
 TransferFunction::TransferFunction(std::vector<ControlPoint> points, const std::string& source)
     : points_(std::move(points)) {
@@ -155,7 +154,8 @@ std::vector<double> TransferFunction::breakpoints_between(double sa, double sb) 
     std::vector<double> out;
     const double lo = std::min(sa, sb), hi = std::max(sa, sb);
     for (int i = count_at_or_below(lo); i < size() && s_[static_cast<size_t>(i)] < hi; ++i) {
-        if (out.empty() || out.back() != s_[static_cast<size_t>(i)]) out.push_back(s_[static_cast<size_t>(i)]);
+        if (out.empty() || out.back() != s_[static_cast<size_t>(i)])
+            out.push_back(s_[static_cast<size_t>(i)]);
     }
     if (sa > sb) std::reverse(out.begin(), out.end());
     return out;
@@ -195,7 +195,7 @@ TransferFunction ramp(double smin, double smax, const std::vector<ControlPoint>&
         pts.push_back(c);
     } else {
         for (ControlPoint c : unit) {
-            c.s = c.s == 1.0 ? smax : (1.0 - c.s) * smin + c.s * smax;  // no overflow
+            c.s = c.s == 1.0 ? smax : (1.0 - c.s) * smin + c.s * smax; // no overflow
             pts.push_back(c);
         }
     }
@@ -204,7 +204,7 @@ TransferFunction ramp(double smin, double smax, const std::vector<ControlPoint>&
     return tf;
 }
 
-}  // namespace
+} // namespace
 
 TransferFunction default_tf(double smin, double smax, double tau_max) {
     VO_CHECK(std::isfinite(tau_max) && tau_max >= 0);
@@ -218,8 +218,8 @@ TransferFunction default_tf(double smin, double smax, double tau_max) {
 
 TransferFunction grey_ramp_tf(double smin, double smax, double tau_max) {
     VO_CHECK(std::isfinite(tau_max) && tau_max >= 0);
-    return ramp(smin, smax, {{0.0, 0, 0, 0, 0}, {0.5, 0.5, 0.5, 0.5, 0.5 * tau_max},
-                             {1.0, 1, 1, 1, tau_max}},
+    return ramp(smin, smax,
+                {{0.0, 0, 0, 0, 0}, {0.5, 0.5, 0.5, 0.5, 0.5 * tau_max}, {1.0, 1, 1, 1, tau_max}},
                 "grey");
 }
 
@@ -243,4 +243,4 @@ TransferFunction preset_tf(std::string_view name, double smin, double smax, doub
                      "' (expected default, grey or helix)");
 }
 
-}  // namespace vo
+} // namespace vo

@@ -6,12 +6,12 @@
 // while the segment integrator uses the one-sided values in the direction of travel.
 //
 // JSON form: {"points": [[s, r, g, b, tau], ...], "name": "optional"}.
+#include "core/json.h"
+
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
-
-#include "core/json.h"
 
 namespace vo {
 
@@ -30,7 +30,7 @@ struct TfSample {
 };
 
 class TransferFunction {
-public:
+  public:
     // Validates the points (throws InputError(source, "point N", what) on: an empty list,
     // a non-finite number, s decreasing, more than two points at one s, a colour component
     // outside [0, 1], a negative tau) and builds the per-interval slopes.
@@ -83,11 +83,11 @@ public:
     // The function of interval p evaluated at s (s clamped to the interval's closure).
     TfSample sample_in(int p, double s) const;
 
-private:
+  private:
     std::vector<ControlPoint> points_;
-    std::vector<double> s_;          // points_[i].s, contiguous for the searches
-    std::vector<double> s_ext_;      // -inf, s_0 .. s_{n-1}, +inf
-    std::vector<double> inv_width_;  // 1 / (s_p - s_{p-1}), 0 for a jump and for p = 0, n
+    std::vector<double> s_;         // points_[i].s, contiguous for the searches
+    std::vector<double> s_ext_;     // -inf, s_0 .. s_{n-1}, +inf
+    std::vector<double> inv_width_; // 1 / (s_p - s_{p-1}), 0 for a jump and for p = 0, n
     double max_tau_ = 0;
     std::string name_;
 };
@@ -121,7 +121,7 @@ inline int TransferFunction::interval_toward(double s, bool up) const {
 
 inline TfSample TransferFunction::sample_in(int p, double s) const {
     const size_t i = static_cast<size_t>(p);
-    const double inv = inv_width_[i];  // 0 for the outer intervals and for jumps
+    const double inv = inv_width_[i]; // 0 for the outer intervals and for jumps
     if (inv == 0) {
         const ControlPoint& c = points_[p == 0 ? 0 : i - 1];
         return TfSample{{c.r, c.g, c.b}, c.tau};
@@ -136,4 +136,4 @@ inline TfSample TransferFunction::sample_in(int p, double s) const {
                     wa * a.tau + wb * b.tau};
 }
 
-}  // namespace vo
+} // namespace vo

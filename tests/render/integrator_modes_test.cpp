@@ -1,24 +1,23 @@
 // The approximate integrators, the Integrator dispatcher, X-ray and MIP helpers.
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <cstdio>
-#include <random>
-
 #include "core/error.h"
 #include "reference_integral.h"
 #include "render/integrator.h"
+
+#include <cmath>
+#include <cstdio>
+#include <gtest/gtest.h>
+#include <random>
 
 using namespace vo;
 
 namespace {
 
 double max_abs_diff(const SegmentRGBA& x, const SegmentRGBA& y) {
-    return std::max({std::fabs(x.r - y.r), std::fabs(x.g - y.g), std::fabs(x.b - y.b),
-                     std::fabs(x.a - y.a)});
+    return std::max(
+        {std::fabs(x.r - y.r), std::fabs(x.g - y.g), std::fabs(x.b - y.b), std::fabs(x.a - y.a)});
 }
 
-}  // namespace
+} // namespace
 
 TEST(ApproximateIntegrators, ExactForAConstantFunction) {
     const TransferFunction tf({{0, 0.3, 0.6, 0.9, 2.5}});
@@ -110,14 +109,15 @@ void reference_xray(const TransferFunction& tf, double s0, double s1, double len
     for (int c = 0; c < 4; ++c) out[c] = 0;
     for (const ref::RefPiece& p : ref::reference_pieces(tf, s0, s1, length)) {
         for (int c = 0; c < 3; ++c)
-            out[c] += p.l * (p.cf[c] * p.tau_f * 2 + p.cf[c] * p.tau_b + p.cb[c] * p.tau_f +
-                             p.cb[c] * p.tau_b * 2) /
+            out[c] += p.l *
+                      (p.cf[c] * p.tau_f * 2 + p.cf[c] * p.tau_b + p.cb[c] * p.tau_f +
+                       p.cb[c] * p.tau_b * 2) /
                       6;
         out[3] += p.l * (p.tau_f + p.tau_b) / 2;
     }
 }
 
-}  // namespace
+} // namespace
 
 TEST(Xray, MatchesTheReference) {
     std::mt19937_64 rng(3);

@@ -1,16 +1,15 @@
 // integrate_segment against the 50-digit reference: random transfer functions, the special
 // cases of HARD-PARTS §8 (zero length, constant scalar, last-digit scalars, jumps, partly zero
 // tau), composition, bounds.
-#include <gtest/gtest.h>
+#include "reference_integral.h"
+#include "render/integrator.h"
 
 #include <cmath>
 #include <cstdio>
+#include <gtest/gtest.h>
 #include <limits>
 #include <random>
 #include <vector>
-
-#include "reference_integral.h"
-#include "render/integrator.h"
 
 using namespace vo;
 
@@ -34,7 +33,7 @@ TransferFunction random_tf(std::mt19937_64& rng) {
     std::sort(s.begin(), s.end());
     for (int i = 1; i + 1 < n; ++i) {
         if (u01(rng) < 0.2 && s[static_cast<size_t>(i - 1)] != s[static_cast<size_t>(i)])
-            s[static_cast<size_t>(i + 1)] = s[static_cast<size_t>(i)];  // a jump
+            s[static_cast<size_t>(i + 1)] = s[static_cast<size_t>(i)]; // a jump
     }
     std::vector<ControlPoint> pts;
     auto colour = [&] { return u01(rng) < 0.15 ? 0.0 : u01(rng); };
@@ -45,7 +44,7 @@ TransferFunction random_tf(std::mt19937_64& rng) {
     return TransferFunction(pts);
 }
 
-}  // namespace
+} // namespace
 
 TEST(IntegrateSegment, RandomTransferFunctionsAgainstReference) {
     std::mt19937_64 rng(12345);
@@ -65,8 +64,9 @@ TEST(IntegrateSegment, RandomTransferFunctionsAgainstReference) {
             worst_multi = std::max(worst_multi, e), ++multi;
         }
     }
-    std::printf("integrate_segment, random: one piece max rel error %.3g, several pieces (%d) %.3g\n",
-                worst_one, multi, worst_multi);
+    std::printf(
+        "integrate_segment, random: one piece max rel error %.3g, several pieces (%d) %.3g\n",
+        worst_one, multi, worst_multi);
     EXPECT_GT(multi, 50);
 }
 
@@ -124,11 +124,11 @@ TEST(IntegrateSegment, JumpsAreIntegratedOneSided) {
     const TransferFunction tf(
         {{0, 0, 0, 1, 0}, {0.5, 0, 0, 1, 0.5}, {0.5, 1, 0, 0, 50}, {1, 1, 0.5, 0, 50}});
     double worst = 0;
-    for (auto [s0, s1] : {std::pair{0.2, 0.8}, std::pair{0.8, 0.2}, std::pair{0.5, 0.9},
-                          std::pair{0.9, 0.5}, std::pair{0.5, 0.1}, std::pair{0.1, 0.5},
-                          std::pair{0.0, 1.0}, std::pair{-1.0, 2.0}, std::pair{2.0, -1.0},
-                          std::pair{0.5, std::nextafter(0.5, 1.0)},
-                          std::pair{std::nextafter(0.5, 0.0), 0.5}}) {
+    for (auto [s0, s1] :
+         {std::pair{0.2, 0.8}, std::pair{0.8, 0.2}, std::pair{0.5, 0.9}, std::pair{0.9, 0.5},
+          std::pair{0.5, 0.1}, std::pair{0.1, 0.5}, std::pair{0.0, 1.0}, std::pair{-1.0, 2.0},
+          std::pair{2.0, -1.0}, std::pair{0.5, std::nextafter(0.5, 1.0)},
+          std::pair{std::nextafter(0.5, 0.0), 0.5}}) {
         for (double length : {1e-6, 0.01, 0.3, 5.0}) {
             const double e = segment_error(tf, s0, s1, length);
             EXPECT_LT(e, 1e-12) << s0 << " -> " << s1 << " L=" << length;
@@ -188,8 +188,8 @@ TEST(IntegrateSegment, SplitHalvesCompositeToTheWhole) {
         if (sm == s0 || sm == s1 || s0 == s1) continue;
         const double l1 = length * ((sm - s0) / (s1 - s0)), l2 = length * ((s1 - sm) / (s1 - s0));
         const SegmentRGBA whole = integrate_segment(tf, s0, s1, length);
-        const SegmentRGBA parts = over(integrate_segment(tf, s0, sm, l1),
-                                       integrate_segment(tf, sm, s1, l2));
+        const SegmentRGBA parts =
+            over(integrate_segment(tf, s0, sm, l1), integrate_segment(tf, sm, s1, l2));
         // Depths stay below ~10, so (1 - a_front) keeps relative accuracy to ~1e-12.
         const double scale = std::max(whole.a, 1e-300);
         EXPECT_NEAR(parts.a, whole.a, 1e-12 * scale) << i;
@@ -232,6 +232,14 @@ TEST(IntegrateSegment, ClampedOutsideTheRange) {
     EXPECT_NEAR(a.a, b.a, 1e-15);
     EXPECT_NEAR(a.r, b.r, 1e-15);
     EXPECT_LT(segment_error(tf, -3.0, 4.0, 0.7), 1e-13);
+}
+
+TEST(IntegrateSegment, ScalarRangeBeyondDoubleRange) {
+    // s1 - s0 overflows: the piece lengths are computed from halved scalars.
+    const TransferFunction tf({{0, 1, 0, 0, 0.5}, {1, 0, 0, 1, 2}});
+    const double big = 1e308;
+    EXPECT_LT(segment_error(tf, -big, big, 1.0), 1e-12);
+    EXPECT_LT(segment_error(tf, big, -big, 3.0), 1e-12);
 }
 
 TEST(IntegrateSegment, ExtremeInputsStayFinite) {

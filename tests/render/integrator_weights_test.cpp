@@ -1,16 +1,15 @@
 // emission_weights against the 50-digit reference, regime by regime and at every seam.
-#include <gtest/gtest.h>
+#include "reference_integral.h"
+#include "render/integrator.h"
+#include "render/integrator_tables.h"
 
 #include <cmath>
 #include <cstdio>
+#include <gtest/gtest.h>
 #include <limits>
 #include <map>
 #include <random>
 #include <vector>
-
-#include "reference_integral.h"
-#include "render/integrator.h"
-#include "render/integrator_tables.h"
 
 using namespace vo;
 
@@ -47,17 +46,30 @@ void print_table(const char* title, const std::map<WeightRegime, Worst>& table) 
                     to_string(regime), w.count, w.error, w.A, w.B);
 }
 
-}  // namespace
+} // namespace
 
 // The whole range: optical depth 1e-12 .. 1e4, the extinction ratio from all-front to all-back.
 TEST(EmissionWeights, GridOverDepthsAndRatios) {
-    const std::vector<double> depths = {1e-300, 1e-20, 1e-12, 1e-9, 1e-6, 1e-4, 1e-3,  0.01,
-                                        0.05,   0.1,   0.2,   0.3,  0.5,  0.8,  1,     1.5,
-                                        2,      3,     5,     8,    13,   30,   100,   300,
-                                        700,    745.5, 1000,  3000, 1e4};
-    const std::vector<double> ratios = {0,   1e-12, 1e-6, 0.01, 0.1,        0.25,        0.4,
-                                        0.5, 0.6,   0.75, 0.9,  1 - 1e-6,   1 - 1e-12,   1,
-                                        0.5 - 1e-9, 0.5 + 1e-9, 0.3333333333333333};
+    const std::vector<double> depths = {
+        1e-300, 1e-20, 1e-12, 1e-9, 1e-6, 1e-4, 1e-3, 0.01, 0.05, 0.1, 0.2,   0.3,  0.5,  0.8, 1,
+        1.5,    2,     3,     5,    8,    13,   30,   100,  300,  700, 745.5, 1000, 3000, 1e4};
+    const std::vector<double> ratios = {0,
+                                        1e-12,
+                                        1e-6,
+                                        0.01,
+                                        0.1,
+                                        0.25,
+                                        0.4,
+                                        0.5,
+                                        0.6,
+                                        0.75,
+                                        0.9,
+                                        1 - 1e-6,
+                                        1 - 1e-12,
+                                        1,
+                                        0.5 - 1e-9,
+                                        0.5 + 1e-9,
+                                        0.3333333333333333};
     std::map<WeightRegime, Worst> table;
     for (double D : depths) {
         for (double r : ratios) {

@@ -3,14 +3,14 @@
 // (Boost.Multiprecision cpp_bin_float_50), Gauss-Legendre quadrature of the defining integral
 // of SPEC §4, and erfcx / Dawson references. Independent of lib/render's formulas: the pieces
 // are found from the control points directly and the colour integral is summed numerically.
+#include "render/transfer_function.h"
+
+#include <algorithm>
 #include <boost/math/special_functions/erf.hpp>
 #include <boost/math/special_functions/expm1.hpp>
 #include <boost/multiprecision/cpp_bin_float.hpp>
-#include <algorithm>
 #include <cmath>
 #include <vector>
-
-#include "render/transfer_function.h"
 
 namespace vo::ref {
 
@@ -70,8 +70,8 @@ inline void reference_piece_colour(const RefPiece& p, Real out[3]) {
     out[0] = out[1] = out[2] = 0;
     const Real D = p.l * (p.tau_f + p.tau_b) / 2;
     if (D == 0) return;
-    const Real slope = (p.tau_b - p.tau_f) / p.l;  // dtau/dt
-    auto t_at = [&](const Real& level) -> Real {   // T(t) = level
+    const Real slope = (p.tau_b - p.tau_f) / p.l; // dtau/dt
+    auto t_at = [&](const Real& level) -> Real {  // T(t) = level
         if (level == 0) return Real(0);
         if (level >= D) return p.l;
         return 2 * level / (p.tau_f + sqrt(p.tau_f * p.tau_f + 2 * slope * level));
@@ -96,11 +96,11 @@ inline void reference_piece_colour(const RefPiece& p, Real out[3]) {
 
 // The linear function of the transfer function on the interval holding `mid` (found from the
 // points directly), evaluated at s.
-inline void reference_tf_eval(const TransferFunction& tf, const Real& mid, const Real& s,
-                              Real& tau, Real c[3]) {
+inline void reference_tf_eval(const TransferFunction& tf, const Real& mid, const Real& s, Real& tau,
+                              Real c[3]) {
     const auto& pts = tf.points();
     size_t hi = 0;
-    while (hi < pts.size() && Real(pts[hi].s) <= mid) ++hi;  // first point above mid
+    while (hi < pts.size() && Real(pts[hi].s) <= mid) ++hi; // first point above mid
     auto set = [&](const ControlPoint& p) {
         tau = p.tau;
         c[0] = p.r, c[1] = p.g, c[2] = p.b;
@@ -122,11 +122,13 @@ inline std::vector<RefPiece> reference_pieces(const TransferFunction& tf, double
         if (p.s > std::min(s0, s1) && p.s < std::max(s0, s1)) cuts.push_back(Real(p.s));
     }
     cuts.push_back(Real(s1));
-    if (s0 < s1) std::sort(cuts.begin(), cuts.end());
-    else std::sort(cuts.begin(), cuts.end(), [](const Real& a, const Real& b) { return a > b; });
+    if (s0 < s1)
+        std::sort(cuts.begin(), cuts.end());
+    else
+        std::sort(cuts.begin(), cuts.end(), [](const Real& a, const Real& b) { return a > b; });
     cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
     std::vector<RefPiece> pieces;
-    if (s0 == s1) {  // right-continuous value
+    if (s0 == s1) { // right-continuous value
         RefPiece p;
         p.l = length;
         reference_tf_eval(tf, Real(s0) + abs(Real(s0)) * Real(1e-40) + Real(1e-300), Real(s0),
@@ -147,8 +149,7 @@ inline std::vector<RefPiece> reference_pieces(const TransferFunction& tf, double
 }
 
 // The segment integral of SPEC §4, pieces composited front to back in 50 digits.
-inline RefRGBA reference_segment(const TransferFunction& tf, double s0, double s1,
-                                 double length) {
+inline RefRGBA reference_segment(const TransferFunction& tf, double s0, double s1, double length) {
     RefRGBA out;
     if (length == 0) return out;
     Real depth = 0;
@@ -206,7 +207,7 @@ inline Real reference_dawson(double xd) {
     const Real x = xd;
     if (xd >= 10) return reference_asymptotic(x, false) / (2 * x);
     const Real x2 = x * x;
-    Real pw = x, sum = 0;  // pw = x^(2n+1) / n!
+    Real pw = x, sum = 0; // pw = x^(2n+1) / n!
     for (int n = 0; n < 2000; ++n) {
         const Real term = pw / (2 * n + 1);
         sum += term;
@@ -216,7 +217,9 @@ inline Real reference_dawson(double xd) {
     return exp(-x2) * sum;
 }
 
-inline double to_double(const Real& v) { return static_cast<double>(v); }
+inline double to_double(const Real& v) {
+    return static_cast<double>(v);
+}
 
 // |got - want| / max(|want|, tiny), in double.
 inline double rel_error(double got, const Real& want, double tiny = 1e-300) {
@@ -224,4 +227,4 @@ inline double rel_error(double got, const Real& want, double tiny = 1e-300) {
     return to_double(abs(Real(got) - want) / scale);
 }
 
-}  // namespace vo::ref
+} // namespace vo::ref

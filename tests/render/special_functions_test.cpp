@@ -1,12 +1,11 @@
-#include <gtest/gtest.h>
+#include "reference_integral.h"
+#include "render/special_functions.h"
 
 #include <cmath>
 #include <cstdio>
+#include <gtest/gtest.h>
 #include <limits>
 #include <vector>
-
-#include "reference_integral.h"
-#include "render/special_functions.h"
 
 using namespace vo;
 
@@ -30,7 +29,7 @@ std::vector<double> special_points() {
     return xs;
 }
 
-}  // namespace
+} // namespace
 
 TEST(SpecialFunctions, ErfcxMatchesFiftyDigitReference) {
     double worst = 0, at = 0;

@@ -1,12 +1,11 @@
-#include <gtest/gtest.h>
+#include "core/error.h"
+#include "render/transfer_function.h"
 
 #include <cmath>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <limits>
 #include <string>
-
-#include "core/error.h"
-#include "render/transfer_function.h"
 
 using namespace vo;
 
@@ -24,7 +23,7 @@ std::string error_of(const std::string& json) {
     return "";
 }
 
-}  // namespace
+} // namespace
 
 TEST(TransferFunction, ParsesAndEvaluates) {
     const TransferFunction tf = TransferFunction::parse(
@@ -50,8 +49,8 @@ TEST(TransferFunction, ParsesAndEvaluates) {
 }
 
 TEST(TransferFunction, SinglePointIsConstant) {
-    const TransferFunction tf = TransferFunction::parse(R"({"points": [[3, 0.2, 0.4, 0.6, 1.5]]})",
-                                                        "tf.json");
+    const TransferFunction tf =
+        TransferFunction::parse(R"({"points": [[3, 0.2, 0.4, 0.6, 1.5]]})", "tf.json");
     tf.validate();
     for (double s : {-1e300, 0.0, 3.0, 1e300}) {
         EXPECT_EQ(tf.tau(s), 1.5);
@@ -144,8 +143,9 @@ TEST(TransferFunctionBad, NonFiniteNumbers) {
     EXPECT_THROW(TransferFunction({{0, nan, 0, 0, 1}}), InputError);
 }
 TEST(TransferFunctionBad, ThreePointsAtOneScalar) {
-    EXPECT_NE(error_of(R"({"points": [[0,0,0,0,1],[0,0,0,0,2],[0,0,0,0,3]]})").find("more than two"),
-              std::string::npos);
+    EXPECT_NE(
+        error_of(R"({"points": [[0,0,0,0,1],[0,0,0,0,2],[0,0,0,0,3]]})").find("more than two"),
+        std::string::npos);
 }
 TEST(TransferFunctionBad, WrongTypes) {
     EXPECT_NE(error_of(R"([1, 2])").find("JSON object"), std::string::npos);
@@ -171,8 +171,8 @@ TEST(TransferFunctionPresets, DefaultSpansTheRange) {
     EXPECT_EQ(tf.max_tau(), 2);
     EXPECT_LT(tf.tau(10), tf.tau(15));
     EXPECT_LT(tf.tau(15), tf.tau(20));
-    EXPECT_GT(tf.color(10).b, tf.color(10).r);  // cool end
-    EXPECT_GT(tf.color(20).r, tf.color(20).b);  // warm end
+    EXPECT_GT(tf.color(10).b, tf.color(10).r); // cool end
+    EXPECT_GT(tf.color(20).r, tf.color(20).b); // warm end
 }
 
 TEST(TransferFunctionPresets, ConstantFieldAndHugeRange) {
@@ -190,11 +190,11 @@ TEST(TransferFunctionPresets, ConstantFieldAndHugeRange) {
 TEST(TransferFunctionPresets, HelixTwoTone) {
     const TransferFunction tf = helix_two_tone_tf(4, 1);
     tf.validate();
-    for (double s : {0.0, 0.2, 0.4}) {  // inner tube: green
+    for (double s : {0.0, 0.2, 0.4}) { // inner tube: green
         EXPECT_GT(tf.color(s).g, tf.color(s).r) << s;
         EXPECT_EQ(tf.tau(s), 4) << s;
     }
-    for (double s : {0.6, 0.8, 1.0}) {  // outer tube: pink
+    for (double s : {0.6, 0.8, 1.0}) { // outer tube: pink
         EXPECT_GT(tf.color(s).r, tf.color(s).g) << s;
         EXPECT_GT(tf.color(s).b, tf.color(s).g) << s;
         EXPECT_EQ(tf.tau(s), 1) << s;
