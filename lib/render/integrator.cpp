@@ -24,7 +24,8 @@
 //    exact rational coefficients (gen_integrator_tables.py), truncated after q_N, N in {4, 7, 9,
 //    11}, the first of these whose tail is below 2^-56 relative for D, and back = opacity - front
 //    with opacity = -expm1(-D); front / opacity and back / opacity stay near [1/3, 2/3] here
-//    (exactly so as D -> 0), so the subtraction loses at most a factor ~3. The closed forms below would cancel like 1/D^2.
+//    (exactly so as D -> 0), so the subtraction loses at most a factor ~3. The closed forms below
+//    would cancel like 1/D^2.
 //  * constant (k == 0): E = (1 - exp(-D)) / D. (Only exactly: for large D a tiny k still
 //    matters to first order, E ~ 1/A rather than 1/D, a relative change of k / (2D), while the
 //    two forms below stay accurate for any k != 0 down to one ulp of max(A, B).)
@@ -133,13 +134,13 @@ void for_each_piece(const TransferFunction& tf, double s0, double s1, double len
 
 SegmentRGBA multi_piece(const TransferFunction& tf, double s0, double s1, double length) {
     double r = 0, g = 0, b = 0, depth = 0;
-    for_each_piece(tf, s0, s1, length, [&](double l, const TfSample& f, const TfSample& k) {
-        const double A = l * f.tau, B = l * k.tau;
+    for_each_piece(tf, s0, s1, length, [&](double l, const TfSample& fs, const TfSample& bs) {
+        const double A = l * fs.tau, B = l * bs.tau;
         const EmissionWeights w = emission_weights(A, B);
-        const double att = depth == 0 ? 1.0 : std::exp(-depth);
-        r += att * (f.c.r * w.front + k.c.r * w.back);
-        g += att * (f.c.g * w.front + k.c.g * w.back);
-        b += att * (f.c.b * w.front + k.c.b * w.back);
+        const double att = depth == 0 ? 1.0 : std::exp(-depth); // pieces in front
+        r += att * (fs.c.r * w.front + bs.c.r * w.back);
+        g += att * (fs.c.g * w.front + bs.c.g * w.back);
+        b += att * (fs.c.b * w.front + bs.c.b * w.back);
         depth += 0.5 * (A + B);
         return att > 0; // once the transmittance underflows, nothing behind can show
     });
@@ -236,12 +237,13 @@ XraySegment xray_segment(const TransferFunction& tf, double s0, double s1, doubl
     VO_CHECK(std::isfinite(s0) && std::isfinite(s1) && std::isfinite(length) && length >= 0);
     XraySegment x;
     if (length == 0) return x;
-    auto add = [&x](double l, const TfSample& f, const TfSample& k) {
-        const double ff = f.tau / 3, fk = f.tau / 6, kf = k.tau / 6, kk = k.tau / 3;
-        x.r += l * (f.c.r * ff + f.c.r * kf + k.c.r * fk + k.c.r * kk);
-        x.g += l * (f.c.g * ff + f.c.g * kf + k.c.g * fk + k.c.g * kk);
-        x.b += l * (f.c.b * ff + f.c.b * kf + k.c.b * fk + k.c.b * kk);
-        x.depth += l * (0.5 * f.tau + 0.5 * k.tau);
+    auto add = [&x](double l, const TfSample& fs, const TfSample& bs) {
+        // l * integral_0^1 c(u) tau(u) du with c, tau linear: weights 1/3, 1/6, 1/6, 1/3.
+        const double ff = fs.tau / 3, fb = bs.tau / 6, bf = fs.tau / 6, bb = bs.tau / 3;
+        x.r += l * (fs.c.r * ff + fs.c.r * fb + bs.c.r * bf + bs.c.r * bb);
+        x.g += l * (fs.c.g * ff + fs.c.g * fb + bs.c.g * bf + bs.c.g * bb);
+        x.b += l * (fs.c.b * ff + fs.c.b * fb + bs.c.b * bf + bs.c.b * bb);
+        x.depth += l * (0.5 * fs.tau + 0.5 * bs.tau);
         return true;
     };
     if (s0 == s1) {
