@@ -9,14 +9,18 @@
 // linear piece in closed form (see emission_weights), compositing the pieces front to back.
 // A renderer composites segments back to front: C = C_seg + (1 - a_seg) C (see over()).
 //
-// Accuracy (measured by tests/render/integrator_test.cpp against a 50-digit quadrature, over
-// piece optical depths 1e-12 .. 1e4, every regime and the seams between them): relative error
-// per component below 1e-13 in the worst case measured (most inputs near 1e-15); no NaN or Inf
-// for finite inputs. "Exact" below means exact for the model up to this rounding.
+// Accuracy (measured by tests/render/integrator_*_test.cpp against a 50-digit quadrature, over
+// piece optical depths 1e-300 .. 1e4, every regime and both sides of every seam): relative
+// error per component at most 1.5e-14 (series regime ~1e-15, closed forms ~1e-15 for D >= 1,
+// rising towards 1.5e-14 at the seam D = 0.25); no NaN or Inf for finite inputs. "Exact" below
+// means exact for the model up to this rounding.
+//
+// Cost (bench/integrator_bench.cpp, one core of the 2.6 GHz build machine, shared): one piece
+// 27 ns (D ~ 1e-3) to 45 ns (D ~ 0.1 .. 100); two pieces 70 .. 115 ns.
+#include "render/transfer_function.h"
+
 #include <string>
 #include <string_view>
-
-#include "render/transfer_function.h"
 
 namespace vo {
 
@@ -78,12 +82,12 @@ const char* to_string(IntegratorKind k);
 // One signature for all integrators, so that a renderer can take any of them.
 struct Integrator {
     IntegratorKind kind = IntegratorKind::exact;
-    int steps = 1;  // riemann only: 1 .. kMaxSteps
+    int steps = 1; // riemann only: 1 .. kMaxSteps
 
     static constexpr int kMaxSteps = 1 << 20;
 
     SegmentRGBA operator()(const TransferFunction& tf, double s0, double s1, double length) const;
-    void validate() const;  // VO_CHECK: steps in range
+    void validate() const; // VO_CHECK: steps in range
     // "exact", "piecewise_constant" or "riemann:N"; parse() is the inverse and throws
     // InputError(source, "", what) on anything else.
     std::string name() const;
@@ -98,14 +102,16 @@ struct Integrator {
 // (closed form per piece with non-negative terms: l (c_f t_f / 3 + (c_f t_b + c_b t_f) / 6 +
 // c_b t_b / 3)).
 struct XraySegment {
-    double r = 0, g = 0, b = 0;  // integral of c tau
-    double depth = 0;            // integral of tau
+    double r = 0, g = 0, b = 0; // integral of c tau
+    double depth = 0;           // integral of tau
 };
 XraySegment xray_segment(const TransferFunction& tf, double s0, double s1, double length);
 
 // Maximum intensity projection: the scalar is linear along a segment, so its maximum is at an
 // end. Exact. A renderer keeps the largest value per pixel and maps it through the transfer
 // function's colour at the end.
-inline double max_scalar_on_segment(double s0, double s1) { return s0 < s1 ? s1 : s0; }
+inline double max_scalar_on_segment(double s0, double s1) {
+    return s0 < s1 ? s1 : s0;
+}
 
-}  // namespace vo
+} // namespace vo

@@ -1,13 +1,14 @@
 #include "render/transfer_function.h"
 
+#include "core/check.h"
+#include "core/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
-
-#include "core/check.h"
-#include "core/error.h"
 
 namespace vo {
 
@@ -19,7 +20,9 @@ std::string num(double v) {
     return buf;
 }
 
-std::string point_where(size_t i) { return "point " + std::to_string(i); }
+std::string point_where(size_t i) {
+    return "point " + std::to_string(i);
+}
 
 // Input checks of one point and of its order after the previous ones (SPEC §4).
 void check_point(const std::vector<ControlPoint>& pts, size_t i, const std::string& source) {
@@ -36,8 +39,7 @@ void check_point(const std::vector<ControlPoint>& pts, size_t i, const std::stri
                              std::string("colour ") + names[k] + " = " + num(v[k]) +
                                  " is outside [0, 1]");
     }
-    if (p.tau < 0)
-        throw InputError(source, point_where(i), "negative tau " + num(p.tau));
+    if (p.tau < 0) throw InputError(source, point_where(i), "negative tau " + num(p.tau));
     if (i == 0) return;
     if (p.s < pts[i - 1].s)
         throw InputError(source, point_where(i),
@@ -45,8 +47,7 @@ void check_point(const std::vector<ControlPoint>& pts, size_t i, const std::stri
                              ": points must be sorted by s");
     if (i >= 2 && p.s == pts[i - 2].s)
         throw InputError(source, point_where(i),
-                         "more than two points at s = " + num(p.s) +
-                             " (a jump takes exactly two)");
+                         "more than two points at s = " + num(p.s) + " (a jump takes exactly two)");
 }
 
 ControlPoint point_from_json(const Json& e, size_t i, const std::string& source) {
@@ -57,8 +58,7 @@ ControlPoint point_from_json(const Json& e, size_t i, const std::string& source)
     const Json::Array& a = e.as_array();
     if (a.size() != 5)
         throw InputError(source, point_where(i),
-                         "expected 5 numbers [s, r, g, b, tau], found " +
-                             std::to_string(a.size()));
+                         "expected 5 numbers [s, r, g, b, tau], found " + std::to_string(a.size()));
     double v[5];
     for (size_t k = 0; k < 5; ++k) {
         if (!a[k].is_number())
@@ -70,7 +70,7 @@ ControlPoint point_from_json(const Json& e, size_t i, const std::string& source)
     return ControlPoint{v[0], v[1], v[2], v[3], v[4]};
 }
 
-}  // namespace
+} // namespace
 
 TransferFunction::TransferFunction(std::vector<ControlPoint> points, const std::string& source)
     : points_(std::move(points)) {
@@ -84,6 +84,9 @@ TransferFunction::TransferFunction(std::vector<ControlPoint> points, const std::
         if (i > 0 && points_[i].s > points_[i - 1].s)
             inv_width_[i] = 1.0 / (points_[i].s - points_[i - 1].s);
     }
+    s_ext_.push_back(-std::numeric_limits<double>::infinity());
+    s_ext_.insert(s_ext_.end(), s_.begin(), s_.end());
+    s_ext_.push_back(std::numeric_limits<double>::infinity());
 }
 
 TransferFunction TransferFunction::from_json(const Json& j, const std::string& source) {
@@ -147,29 +150,12 @@ int TransferFunction::count_below(double s) const {
     return static_cast<int>(std::lower_bound(s_.begin(), s_.end(), s) - s_.begin());
 }
 
-TfSample TransferFunction::sample_in(int p, double s) const {
-    const int n = size();
-    VO_DCHECK(p >= 0 && p <= n);
-    if (p == 0 || p == n || inv_width_[static_cast<size_t>(p)] == 0) {
-        const ControlPoint& c = points_[static_cast<size_t>(p == 0 ? 0 : p - 1)];
-        return TfSample{{c.r, c.g, c.b}, c.tau};
-    }
-    const ControlPoint& a = points_[static_cast<size_t>(p - 1)];
-    const ControlPoint& b = points_[static_cast<size_t>(p)];
-    // Each weight from its own distance, so both keep full relative accuracy (1 - w would lose
-    // it next to a point); both are >= 0, so the result is never negative.
-    const double x = std::clamp(s, a.s, b.s);
-    const double inv = inv_width_[static_cast<size_t>(p)];
-    const double wb = (x - a.s) * inv, wa = (b.s - x) * inv;
-    return TfSample{{wa * a.r + wb * b.r, wa * a.g + wb * b.g, wa * a.b + wb * b.b},
-                    wa * a.tau + wb * b.tau};
-}
-
 std::vector<double> TransferFunction::breakpoints_between(double sa, double sb) const {
     std::vector<double> out;
     const double lo = std::min(sa, sb), hi = std::max(sa, sb);
     for (int i = count_at_or_below(lo); i < size() && s_[static_cast<size_t>(i)] < hi; ++i) {
-        if (out.empty() || out.back() != s_[static_cast<size_t>(i)]) out.push_back(s_[static_cast<size_t>(i)]);
+        if (out.empty() || out.back() != s_[static_cast<size_t>(i)])
+            out.push_back(s_[static_cast<size_t>(i)]);
     }
     if (sa > sb) std::reverse(out.begin(), out.end());
     return out;
@@ -178,6 +164,9 @@ std::vector<double> TransferFunction::breakpoints_between(double sa, double sb) 
 void TransferFunction::validate() const {
     VO_CHECK(!points_.empty());
     VO_CHECK(s_.size() == points_.size() && inv_width_.size() == points_.size() + 1);
+    VO_CHECK(s_ext_.size() == points_.size() + 2 && s_ext_.front() < s_.front() &&
+             s_ext_.back() > s_.back());
+    VO_CHECK(inv_width_.front() == 0 && inv_width_.back() == 0);
     double mt = 0;
     for (size_t i = 0; i < points_.size(); ++i) {
         const ControlPoint& p = points_[i];
@@ -206,7 +195,7 @@ TransferFunction ramp(double smin, double smax, const std::vector<ControlPoint>&
         pts.push_back(c);
     } else {
         for (ControlPoint c : unit) {
-            c.s = c.s == 1.0 ? smax : (1.0 - c.s) * smin + c.s * smax;  // no overflow
+            c.s = c.s == 1.0 ? smax : (1.0 - c.s) * smin + c.s * smax; // no overflow
             pts.push_back(c);
         }
     }
@@ -215,7 +204,7 @@ TransferFunction ramp(double smin, double smax, const std::vector<ControlPoint>&
     return tf;
 }
 
-}  // namespace
+} // namespace
 
 TransferFunction default_tf(double smin, double smax, double tau_max) {
     VO_CHECK(std::isfinite(tau_max) && tau_max >= 0);
@@ -229,8 +218,8 @@ TransferFunction default_tf(double smin, double smax, double tau_max) {
 
 TransferFunction grey_ramp_tf(double smin, double smax, double tau_max) {
     VO_CHECK(std::isfinite(tau_max) && tau_max >= 0);
-    return ramp(smin, smax, {{0.0, 0, 0, 0, 0}, {0.5, 0.5, 0.5, 0.5, 0.5 * tau_max},
-                             {1.0, 1, 1, 1, tau_max}},
+    return ramp(smin, smax,
+                {{0.0, 0, 0, 0, 0}, {0.5, 0.5, 0.5, 0.5, 0.5 * tau_max}, {1.0, 1, 1, 1, tau_max}},
                 "grey");
 }
 
@@ -254,4 +243,4 @@ TransferFunction preset_tf(std::string_view name, double smin, double smax, doub
                      "' (expected default, grey or helix)");
 }
 
-}  // namespace vo
+} // namespace vo
