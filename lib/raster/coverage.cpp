@@ -57,7 +57,8 @@ bool TriangleScan::setup(const PixelGrid& grid, const Vec3& a, const Vec3& b, co
 }
 
 bool TriangleScan::setup(const PixelGrid& grid, const Vec3& a, const Vec3& b, const Vec3& c,
-                         const PixelRect& clip, Sign facing, const PixelRect* hint, ExactContext&) {
+                         const PixelRect& clip, Sign facing, const PixelRect* hint, ExactContext&,
+                         bool depth) {
     grid_ = &grid;
     v_[0] = a, v_[1] = b, v_[2] = c;
     facing_ = facing;
@@ -71,7 +72,8 @@ bool TriangleScan::setup(const PixelGrid& grid, const Vec3& a, const Vec3& b, co
         return false;
     }
     setup_columns();
-    setup_depth();
+    depth_ = depth;
+    if (depth) setup_depth();
     return true;
 }
 

@@ -41,8 +41,10 @@ public:
     // The same, with the facing already known (exactly) and, optionally, a conservative
     // rectangle of the covered pixels (e.g. from projected vertices) that replaces the
     // image-plane clipping.
+    // `depth` false skips what PixelHit needs (scan then passes t = t_err = 0).
     bool setup(const PixelGrid& grid, const Vec3& a, const Vec3& b, const Vec3& c,
-               const PixelRect& clip, Sign facing, const PixelRect* hint, ExactContext& ctx);
+               const PixelRect& clip, Sign facing, const PixelRect* hint, ExactContext& ctx,
+               bool depth = true);
 
     // Front-facing (positive), back-facing (negative); valid after a successful setup.
     Sign facing() const { return facing_; }
@@ -97,6 +99,7 @@ private:
     Vec3 n_;         // N = (b - a) x (c - a), approximate
     double num_ = 0, num_err_ = 0, den_ = 0, den_err_ = 0;
     double num_bound_ = 0;  // orthographic: error bound of the per-pixel numerator
+    bool depth_ = true;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -127,7 +130,7 @@ void TriangleScan::scan(ExactContext& ctx, Fn&& fn) const {
                     if (!(val[k] > e_[k].bound)) in = inside_uncertain(k, i, j, val[k], ctx);
                 if (!in) continue;
             }
-            fn(i, j, hit(i, j, val));
+            fn(i, j, depth_ ? hit(i, j, val) : PixelHit{0.0, 0.0});
         }
     }
 }

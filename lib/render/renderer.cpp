@@ -47,6 +47,20 @@ struct CellTri {
     int32_t canon[3];  // vertex ids ascending: the order of the shared hit evaluation
 };
 
+// The shared hit evaluation of one triangle for the pixels of one scan: prepared once for the
+// eye (perspective), per pixel for orthographic rays (their origins differ).
+struct TriHitter {
+    bool perspective;
+    const PixelGrid* grid;
+    Vec3 a, b, c;
+    double sa, sb, sc;
+    PreparedHit prep;
+    RayHit operator()(int i, int j) const {
+        if (perspective) return prep.eval(grid->ray(i, j).dir);
+        return ray_triangle_hit(grid->ray(i, j), a, b, c, sa, sb, sc);
+    }
+};
+
 // One thread's band of the image.
 class BandRenderer {
 public:
@@ -68,12 +82,15 @@ private:
         const auto& s = topo_.mesh().point_scalars;
         return s.empty() ? constant_ : s[static_cast<std::size_t>(v)];
     }
-    RayHit hit(const CellTri& t, int i, int j) const {
+    TriHitter hitter(const CellTri& t) const {
         const auto& p = topo_.mesh().points;
-        const Vec3 &a = p[static_cast<std::size_t>(t.canon[0])], &b = p[static_cast<std::size_t>(t.canon[1])],
-                   &c = p[static_cast<std::size_t>(t.canon[2])];
-        return ray_triangle_hit(grid_.ray(i, j), a, b, c, scalar(t.canon[0]), scalar(t.canon[1]), scalar(t.canon[2]));
+        TriHitter h{grid_.perspective(), &grid_, p[static_cast<std::size_t>(t.canon[0])],
+                    p[static_cast<std::size_t>(t.canon[1])], p[static_cast<std::size_t>(t.canon[2])],
+                    scalar(t.canon[0]), scalar(t.canon[1]), scalar(t.canon[2]), {}};
+        if (h.perspective) h.prep = PreparedHit(grid_.camera().eye(), h.a, h.b, h.c, h.sa, h.sb, h.sc);
+        return h;
     }
+    RayHit hit(const CellTri& t, int i, int j) const { return hitter(t)(i, j); }
     void gather(int32_t cell);
     void segment(int32_t cell, int i, int j, double t_in, double s_in, double t_out, double s_out);
     void eye_segments(int32_t cell, const std::vector<std::pair<int, int>>& exits);
@@ -169,13 +186,12 @@ void BandRenderer::eye_segments(int32_t cell, const std::vector<std::pair<int, i
 void BandRenderer::draw(int32_t cell) {
     if (topo_.status(static_cast<std::size_t>(cell)) == CellStatus::degenerate) return;
     gather(cell);
-    Vec3 verts[64];
+    Vec3 verts[8];
+    auto ids = topo_.mesh().cell(static_cast<std::size_t>(cell));
     int nv = 0;
+    for (int32_t v : ids) verts[nv++] = topo_.mesh().points[static_cast<std::size_t>(v)];
     bool any_front = false;
-    for (const CellTri& t : tris_) {
-        any_front = any_front || t.facing == Sign::positive;
-        for (int k = 0; k < 3 && nv < 64; ++k) verts[nv++] = t.v[k];
-    }
+    for (const CellTri& t : tris_) any_front = any_front || t.facing == Sign::positive;
     bool exact_rect;
     PixelRect rect = projected_rect(grid_.camera(), verts, nv, exact_rect).intersect(band_);
     if (rect.empty()) return;
@@ -183,9 +199,10 @@ void BandRenderer::draw(int32_t cell) {
     // Exits first (back-facing triangles), then entries (front-facing) pair with them.
     exits_.clear();
     for (const CellTri& t : tris_) {
-        if (t.facing != Sign::negative || !scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, hint, ctx_)) continue;
+        if (t.facing != Sign::negative || !scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, hint, ctx_, false)) continue;
+        TriHitter th = hitter(t);
         scan_.scan(ctx_, [&](int i, int j, const PixelHit&) {
-            RayHit h = hit(t, i, j);
+            RayHit h = th(i, j);
             std::size_t p = acc_.px(i, j);
             acc_.stamp[p] = cell, acc_.exit_t[p] = h.t, acc_.exit_s[p] = h.s;
             exits_.push_back({i, j});
@@ -194,11 +211,12 @@ void BandRenderer::draw(int32_t cell) {
     if (exits_.empty()) return;
     if (!any_front && grid_.perspective()) return eye_segments(cell, exits_);
     for (const CellTri& t : tris_) {
-        if (t.facing != Sign::positive || !scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, hint, ctx_)) continue;
+        if (t.facing != Sign::positive || !scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, hint, ctx_, false)) continue;
+        TriHitter th = hitter(t);
         scan_.scan(ctx_, [&](int i, int j, const PixelHit&) {
             std::size_t p = acc_.px(i, j);
             if (acc_.stamp[p] != cell) return void(++stats_.unpaired);
-            RayHit h = hit(t, i, j);
+            RayHit h = th(i, j);
             segment(cell, i, j, h.t, h.s, acc_.exit_t[p], acc_.exit_s[p]);
         });
     }
