@@ -26,10 +26,10 @@ void FieldPicker::keep(Location loc, const std::string& name, std::vector<double
     k.values = std::move(values);
 }
 
-void FieldPicker::apply(Mesh& mesh) const {
+void FieldPicker::apply(Mesh& mesh) {
     if (point_.present) {
         VO_CHECK(point_.values.size() == mesh.num_points());
-        mesh.point_scalars = point_.values;
+        mesh.point_scalars = std::move(point_.values);
         mesh.scalar_name = point_.name;
         mesh.scalar_note = "point scalar " + quoted(point_.name);
         return;

@@ -24,7 +24,8 @@ class FieldPicker {
     void keep(Location loc, const std::string& name, std::vector<double> values);
     // Sets mesh.point_scalars, scalar_name and scalar_note; a cell array is averaged to points.
     // Throws InputError (source = mesh.source) when the wanted array is not in the file.
-    void apply(Mesh& mesh) const;
+    // Moves the kept values out: call once.
+    void apply(Mesh& mesh);
 
   private:
     struct Kept {

@@ -32,7 +32,8 @@ struct ReadOptions {
 
 // Reads a mesh, dispatching on the extension (case-insensitive): .vtk, .inp, .node or .ele
 // (both BASE.node and BASE.ele are read). Unknown extensions, unreadable files and files larger
-// than Limits::max_bytes are InputErrors.
+// than Limits::max_bytes are InputErrors; the file's bytes count against max_bytes while the
+// mesh is built.
 Mesh read_mesh(const std::string& path, const ReadOptions& options = {});
 
 // In-memory readers (tests, fuzzing). `source` names the input in messages and Mesh::source.

@@ -38,17 +38,21 @@ std::string read_file(const std::string& path, uint64_t max_bytes) {
 
 Mesh read_mesh(const std::string& path, const ReadOptions& options) {
     const std::string ext = io::lower(fs::path(path).extension().string());
-    const uint64_t max_bytes = options.limits.max_bytes;
+    // The file's bytes count against the memory budget of the reader.
+    ReadOptions rest = options;
+    uint64_t& budget = rest.limits.max_bytes;
     Mesh mesh;
-    if (ext == ".vtk") {
-        mesh = read_vtk(read_file(path, max_bytes), path, options);
-    } else if (ext == ".inp") {
-        mesh = read_ucd(read_file(path, max_bytes), path, options);
+    if (ext == ".vtk" || ext == ".inp") {
+        const std::string bytes = read_file(path, budget);
+        budget -= bytes.size();
+        mesh = ext == ".vtk" ? read_vtk(bytes, path, rest) : read_ucd(bytes, path, rest);
     } else if (ext == ".node" || ext == ".ele") {
         const std::string base = fs::path(path).replace_extension("").string();
-        const std::string node = read_file(base + ".node", max_bytes);
-        const std::string ele = read_file(base + ".ele", max_bytes - node.size());
-        mesh = read_tetgen(node, ele, base, options);
+        const std::string node = read_file(base + ".node", budget);
+        budget -= node.size();
+        const std::string ele = read_file(base + ".ele", budget);
+        budget -= ele.size();
+        mesh = read_tetgen(node, ele, base, rest);
     } else {
         throw InputError(path, "",
                          "unknown mesh file extension " + io::quoted(ext) +

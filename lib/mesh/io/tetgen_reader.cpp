@@ -31,8 +31,9 @@ class TetgenReader {
     void node_lines();
     void ele_header();
     void ele_lines();
-    // Parses the next record of `sc` into tok_, which must hold `fields` fields.
-    void record(Scanner& sc, std::size_t fields, const std::string& what);
+    // Parses the next record of `sc` into tok_, which must hold `fields` fields (0: any);
+    // `kind` and `index` name the record in messages.
+    void record(Scanner& sc, std::size_t fields, std::string_view kind, int64_t index = -1);
     // The first attribute of `n` that the FieldPicker wants, or -1.
     int64_t wanted_attribute(const Scanner& sc, Location loc, int64_t n, const char* prefix);
     int64_t header_value(Scanner& sc, std::size_t i, const char* what, uint64_t cap);
@@ -49,12 +50,17 @@ class TetgenReader {
     std::vector<std::string_view> tok_;
 };
 
-void TetgenReader::record(Scanner& sc, std::size_t fields, const std::string& what) {
+void TetgenReader::record(Scanner& sc, std::size_t fields, std::string_view kind, int64_t index) {
+    auto what = [&] {
+        std::string w(kind);
+        if (index >= 0) w.append(" ").append(std::to_string(index));
+        return w;
+    };
     std::string_view r = sc.record();
-    if (r.empty()) sc.fail("unexpected end of file: missing " + what);
+    if (r.empty()) sc.fail("unexpected end of file: missing " + what());
     split_blanks(r, tok_);
     if (fields > 0 && tok_.size() != fields) {
-        sc.fail(what + " must hold " + std::to_string(fields) + " fields, found " +
+        sc.fail(what() + " must hold " + std::to_string(fields) + " fields, found " +
                 std::to_string(tok_.size()));
     }
 }
@@ -105,7 +111,7 @@ void TetgenReader::node_lines() {
     std::vector<double> values(keep >= 0 ? n : 0);
     const auto fields = static_cast<std::size_t>(4 + node_attrs_ + node_markers_);
     for (std::size_t i = 0; i < n; ++i) {
-        record(ns_, fields, "node " + std::to_string(i));
+        record(ns_, fields, "node", static_cast<int64_t>(i));
         int64_t id = 0;
         if (!parse_int(tok_[0], id)) ns_.fail("malformed node id " + quoted(tok_[0]));
         if (i == 0 && id != 0 && id != 1)
@@ -147,7 +153,7 @@ void TetgenReader::ele_lines() {
     std::vector<double> values(keep >= 0 ? n : 0);
     const auto fields = static_cast<std::size_t>(1 + per_tet_ + ele_attrs_);
     for (std::size_t k = 0; k < n; ++k) {
-        record(es_, fields, "tetrahedron " + std::to_string(k));
+        record(es_, fields, "tetrahedron", static_cast<int64_t>(k));
         for (int v = 0; v < 4; ++v) {
             int64_t id = 0;
             if (!parse_int(tok_[1 + static_cast<std::size_t>(v)], id))

@@ -83,7 +83,9 @@ class UcdReader {
     void data(Location loc, int64_t nvalues);
     std::vector<std::string> data_labels(Location loc, int64_t nvalues, int64_t& keep,
                                          int64_t& keep_column);
-    std::string_view next_record(const std::string& what);
+    // The next record, split into tok_; at the end of the file fails with "missing KIND
+    // [INDEX [of OF]]" (the message is only built then).
+    std::string_view next_record(std::string_view kind, int64_t index = -1, int64_t of = -1);
     int64_t int_token(std::string_view t, std::string_view what) {
         int64_t v = 0;
         if (!parse_int(t, v)) sc_.fail("malformed " + std::string(what) + " " + quoted(t));
@@ -109,9 +111,14 @@ class UcdReader {
     std::vector<std::string_view> tok_;
 };
 
-std::string_view UcdReader::next_record(const std::string& what) {
+std::string_view UcdReader::next_record(std::string_view kind, int64_t index, int64_t of) {
     std::string_view r = sc_.record();
-    if (r.empty()) sc_.fail("unexpected end of file: missing " + what);
+    if (r.empty()) {
+        std::string what(kind);
+        if (index >= 0) what.append(" ").append(std::to_string(index));
+        if (of >= 0) what.append(" of ").append(std::to_string(of));
+        sc_.fail("unexpected end of file: missing " + what);
+    }
     split_blanks(r, tok_);
     return r;
 }
@@ -148,7 +155,7 @@ void UcdReader::nodes() {
     mesh_.points.resize(n);
     node_ids_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-        next_record("node " + std::to_string(i) + " of " + std::to_string(n));
+        next_record("node", static_cast<int64_t>(i), npoints_);
         if (tok_.size() != 4)
             sc_.fail("a node line holds 'id x y z', found " + std::to_string(tok_.size()) +
                      " fields");
@@ -169,7 +176,7 @@ void UcdReader::cells() {
 }
 
 void UcdReader::cell_line(std::size_t k) {
-    next_record("cell " + std::to_string(k) + " of " + std::to_string(ncells_));
+    next_record("cell", static_cast<int64_t>(k), ncells_);
     if (tok_.size() < 3) sc_.fail("a cell line holds 'id material type node-ids...'");
     cell_ids_[k] = int_token(tok_[0], "cell id");
     int_token(tok_[1], "material id");
@@ -220,7 +227,7 @@ std::vector<std::string> UcdReader::data_labels(Location loc, int64_t nvalues, i
     std::vector<std::string> labels;
     keep = -1;
     for (int64_t c = 0, column = 0; c < ncomp; column += sizes[static_cast<std::size_t>(c++)]) {
-        std::string_view l = next_record("the label line of component " + std::to_string(c));
+        std::string_view l = next_record("the label line of component", c);
         labels.emplace_back(trim(l.substr(0, l.find(','))));
         if (picker_.wants(sc_, loc, labels.back(), sizes[static_cast<std::size_t>(c)]) && keep < 0)
             keep = c, keep_column = column;
@@ -241,7 +248,7 @@ void UcdReader::data(Location loc, int64_t nvalues) {
     std::vector<double> values(keep >= 0 ? n : 0);
     std::vector<char> seen(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
-        next_record(std::string(points ? "node" : "cell") + " data line " + std::to_string(i));
+        next_record(points ? "node data line" : "cell data line", static_cast<int64_t>(i));
         if (tok_.size() != static_cast<std::size_t>(1 + nvalues))
             sc_.fail("a data line holds an id and " + std::to_string(nvalues) + " values");
         const int64_t id = int_token(tok_[0], points ? "node id" : "cell id");
