@@ -5,8 +5,13 @@
 // line per component, and one line "id values..." per node (cell). Model data is ignored.
 //
 // Vertex orders: UCD lists a pyramid's apex first and its base after, VTK the base first and
-// the apex last (vtkAVSucdReader rotates them the same way); tet, prism and hex corners are
-// taken in the file's order, as vtkAVSucdReader does (prism = VTK wedge: two triangles).
+// the apex last; tet, prism and hex corners are taken in the file's order. This is what VTK's
+// own vtkAVSucdReader (and so ParaView) does, so cell vertex lists match what ParaView shows.
+// meshio instead mirrors UCD tets, prisms and hexes (it reads UCD's convention as the mirror
+// image of VTK's); mirror images only flip orientation, which the topology corrects exactly,
+// and keep the face structure: a prism's two triangles and a hex's two opposite quads stay
+// the first and last three (four) corners.
+
 #include "mesh/io/cells.h"
 #include "mesh/io/field.h"
 #include "mesh/io/mesh_io.h"
