@@ -2,14 +2,13 @@
 // inserted, deleted and duplicated bytes, truncations and hostile numbers in valid files of
 // every format. Each mutant must either read into a mesh that passes validate() or throw an
 // InputError; anything else (another exception, a crash, a failed VO_CHECK) fails the test.
-#include <gtest/gtest.h>
+#include "io_test_util.h"
 
 #include <fstream>
 #include <functional>
+#include <gtest/gtest.h>
 #include <random>
 #include <sstream>
-
-#include "io_test_util.h"
 
 namespace vo {
 namespace {
@@ -22,8 +21,9 @@ std::string file_bytes(const std::string& path) {
 }
 
 std::string mutate(std::string s, std::mt19937_64& rng) {
-    static const char* tokens[] = {" -1 ", " 99999999999999999999 ", " nan ", " 2147483648 ",
-                                   " 0 ", "\n", " 1e308 ", "LOOKUP_TABLE", "METADATA\n"};
+    static const char* tokens[] = {
+        " -1 ",    " 99999999999999999999 ", " nan ",     " 2147483648 ", " 0 ", "\n",
+        " 1e308 ", "LOOKUP_TABLE",           "METADATA\n"};
     const int edits = 1 + static_cast<int>(rng() % 3);
     for (int e = 0; e < edits; ++e) {
         const std::size_t at = s.empty() ? 0 : rng() % s.size();
@@ -31,11 +31,21 @@ std::string mutate(std::string s, std::mt19937_64& rng) {
         case 0:
             if (!s.empty()) s[at] = static_cast<char>(rng());
             break;
-        case 1: s.insert(at, 1, static_cast<char>(rng())); break;
-        case 2: s.erase(at, 1 + rng() % 16); break;
-        case 3: s.resize(at); break;
-        case 4: s.insert(at, tokens[rng() % std::size(tokens)]); break;
-        default: s.insert(at, s.substr(at, 1 + rng() % 32)); break;
+        case 1:
+            s.insert(at, 1, static_cast<char>(rng()));
+            break;
+        case 2:
+            s.erase(at, 1 + rng() % 16);
+            break;
+        case 3:
+            s.resize(at);
+            break;
+        case 4:
+            s.insert(at, tokens[rng() % std::size(tokens)]);
+            break;
+        default:
+            s.insert(at, s.substr(at, 1 + rng() % 32));
+            break;
         }
     }
     return s;
@@ -54,7 +64,7 @@ void survive_mutants(const std::string& seed_bytes, int count, uint64_t seed,
             ++errors;
         }
     }
-    EXPECT_GT(errors, 0);  // the mutations do break files
+    EXPECT_GT(errors, 0); // the mutations do break files
 }
 
 ReadOptions small_limits() {
@@ -118,5 +128,5 @@ TEST(IoMutation, SharedData) {
     }
 }
 
-}  // namespace
-}  // namespace vo
+} // namespace
+} // namespace vo

@@ -148,7 +148,8 @@ TEST(IoVtkBad, Version5Layout) {
                      "offset 9 is beyond the connectivity size 8");
     expect_vtk_error(with(kV5, "0 4 8", "0 4 7"), "line 9",
                      "the last offset 7 differs from the connectivity size 8");
-    expect_vtk_error(with(kV5, "OFFSETS", "OFFSET"), "line 8", "expected OFFSETS after CELLS");
+    // Without OFFSETS the classic layout is read: "CELLS 3 8" then needs 3 cells in 8 values.
+    expect_vtk_error(with(kV5, "OFFSETS", "OFFSET"), "line 8", "malformed CELLS 'OFFSET'");
     expect_vtk_error(with(kV5, "CONNECTIVITY", "CONN"), "line 10", "expected CONNECTIVITY");
     expect_vtk_error(with(kV5, "OFFSETS vtktypeint64", "OFFSETS float"), "line 8",
                      "offset must have an integer data type");

@@ -289,6 +289,16 @@ TEST(IoVtk, BinaryVersion5MetadataAfterPoints) {
     EXPECT_EQ(std::vector<int32_t>(c.begin(), c.end()), (std::vector<int32_t>{3, 2, 1, 0}));
 }
 
+TEST(IoVtk, LayoutIsDetectedNotTakenFromTheVersion) {
+    // A version 5.1 header over classic cells, and a 4.2 header over OFFSETS/CONNECTIVITY.
+    EXPECT_EQ(read_vtk(testing::one_tet_ascii("5.1"), "t.vtk").num_cells(), 1u);
+    std::string s =
+        "# vtk DataFile Version 4.2\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+        "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 2 4\nOFFSETS vtktypeint32\n0 4\n"
+        "CONNECTIVITY vtktypeint32\n0 1 2 3\nCELL_TYPES 1\n10\n";
+    EXPECT_EQ(read_vtk(s, "t.vtk").num_cells(), 1u);
+}
+
 TEST(IoVtk, EmptyMeshIsRead) {
     std::string s = "# vtk DataFile Version 5.1\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n"
                     "POINTS 0 double\nCELLS 1 0\nOFFSETS vtktypeint64\n0\n"

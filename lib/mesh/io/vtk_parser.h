@@ -70,7 +70,6 @@ class VtkParser {
     FieldPicker picker_;
     Mesh mesh_;
     bool binary_ = false;
-    int version_major_ = 0;
     bool have_points_ = false, have_cells_ = false, have_types_ = false;
     bool have_point_data_ = false, have_cell_data_ = false;
     RawCells raw_;

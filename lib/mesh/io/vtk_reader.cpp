@@ -38,7 +38,6 @@ void VtkParser::header() {
         sc_.fail("malformed version " + quoted(version));
     if (major < 1 || major > 5)
         sc_.fail("unsupported VTK legacy version " + quoted(version) + " (2.0 to 5.1 are read)");
-    version_major_ = static_cast<int>(major);
     sc_.line(); // the title
     std::string_view format = trim(sc_.line());
     if (iequals(format, "BINARY")) {
@@ -106,19 +105,25 @@ void VtkParser::points() {
     have_points_ = true;
 }
 
+// "CELLS a b": the version 5 layout when OFFSETS follows (a = cells + 1 offsets, b = ids), else
+// the classic one (a = cells, b = values). The layout is detected, not taken from the version.
 void VtkParser::cells() {
     if (have_cells_) sc_.fail("second CELLS section");
-    const uint64_t max_cells = options_.limits.max_cells;
-    if (version_major_ >= 5) {
-        int64_t noffsets = sc_.count("CELLS offset count", max_cells + 1, "Limits::max_cells");
-        int64_t nconn = sc_.count("CELLS connectivity size", INT64_MAX, "INT64_MAX");
-        keyword_line_done("CELLS");
-        cells_offsets(noffsets, nconn);
+    const int64_t a = sc_.count("CELLS count", INT64_MAX, "INT64_MAX");
+    const int64_t b = sc_.count("CELLS size", INT64_MAX, "INT64_MAX");
+    keyword_line_done("CELLS");
+    const Scanner::State before = sc_.save();
+    const bool offsets = iequals(sc_.token(), "OFFSETS");
+    sc_.restore(before);
+    const int64_t ncells = offsets ? a - (a > 0) : a;
+    if (static_cast<uint64_t>(ncells) > options_.limits.max_cells) {
+        sc_.fail("cell count " + std::to_string(ncells) + " is above the limit of " +
+                 std::to_string(options_.limits.max_cells) + " (Limits::max_cells)");
+    }
+    if (offsets) {
+        cells_offsets(a, b);
     } else {
-        int64_t ncells = sc_.count("cell count", max_cells, "Limits::max_cells");
-        int64_t size = sc_.count("CELLS size", INT64_MAX, "INT64_MAX");
-        keyword_line_done("CELLS");
-        cells_classic(ncells, size);
+        cells_classic(a, b);
     }
     have_cells_ = true;
 }
