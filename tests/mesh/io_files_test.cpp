@@ -133,6 +133,42 @@ TEST(IoFiles, Cylinder) {
     expect_binary_round_trip(m);
 }
 
+// Files written by VTK 9.7's own legacy writer (tests/mesh/data/README.md).
+TEST(IoFiles, WrittenByVtk9) {
+    const std::string dir = std::string(VISORDER_SOURCE_DIR) + "/tests/mesh/data/";
+    Mesh m = read_mesh(dir + "vtk9_binary_51.vtk");
+    m.validate();
+    for (const char* other : {"vtk9_binary_42.vtk", "vtk9_ascii_51.vtk"}) {
+        Mesh o = read_mesh(dir + other);
+        EXPECT_EQ(o.points, m.points) << other;
+        EXPECT_EQ(o.connectivity, m.connectivity) << other;
+        EXPECT_EQ(o.cell_types, m.cell_types) << other;
+        EXPECT_EQ(o.file_cell_ids, m.file_cell_ids) << other;
+        EXPECT_EQ(o.point_scalars, m.point_scalars) << other;
+    }
+    ASSERT_EQ(m.num_points(), 30u);
+    EXPECT_EQ(m.points[5], (Vec3{0.125, 0.25, 0}));
+    EXPECT_EQ(m.file_cell_ids, (std::vector<int64_t>{0, 2, 4, 5, 6, 9}));
+    EXPECT_EQ(m.file_cell_count, 10);
+    EXPECT_EQ(m.skipped_by_vtk_type, (std::map<int, int64_t>{{1, 1}, {3, 1}, {5, 1}, {7, 1}}));
+    auto voxel = m.cell(4); // voxel 22..29 -> hexahedron
+    EXPECT_EQ(std::vector<int32_t>(voxel.begin(), voxel.end()),
+              (std::vector<int32_t>{22, 23, 25, 24, 26, 27, 29, 28}));
+    EXPECT_EQ(m.scalar_name, "my temp");
+    for (std::size_t i = 0; i < 30; ++i) EXPECT_EQ(m.point_scalars[i], 0.25 * i);
+    ReadOptions o;
+    o.scalar = "i16";
+    EXPECT_EQ(read_mesh(dir + "vtk9_binary_51.vtk", o).point_scalars[0], -5.0);
+    o.scalar = "cf";
+    EXPECT_EQ(read_mesh(dir + "vtk9_binary_42.vtk", o).point_scalars[0], 0.0); // cell 0 only
+    o.scalar = "vel";
+    expect_input_error([&] { read_mesh(dir + "vtk9_ascii_51.vtk", o); }, "line 59",
+                       "array 'vel' has 3 components");
+    o.scalar = "TIME"; // dataset field data is not a point or cell array
+    expect_input_error([&] { read_mesh(dir + "vtk9_binary_51.vtk", o); }, "",
+                       "no point or cell array named 'TIME'");
+}
+
 TEST(IoFiles, CommittedMeshes) {
     const std::string dir = std::string(VISORDER_SOURCE_DIR) + "/meshes/";
     Mesh two = read_mesh(dir + "two_tets.vtk");
