@@ -84,6 +84,16 @@ TEST(IoMutation, Vtk) {
     }
 }
 
+TEST(IoMutation, WrittenByVtk9) {
+    const std::string dir = std::string(VISORDER_SOURCE_DIR) + "/tests/mesh/data/";
+    const ReadOptions o = small_limits();
+    uint64_t seed = 10;
+    for (const char* name : {"vtk9_binary_51.vtk", "vtk9_binary_42.vtk", "vtk9_ascii_51.vtk"}) {
+        survive_mutants(file_bytes(dir + name), 2000, seed++,
+                        [&](const std::string& s) { return read_vtk(s, name, o); });
+    }
+}
+
 TEST(IoMutation, VtkClassicBinary) {
     // A classic-layout (version 4.2) binary file with SCALARS and a FIELD array.
     testing::Bytes b;
