@@ -12,3 +12,8 @@ endfunction()
 if(TARGET visorder_render)
   visorder_bench_program(integrator SOURCES integrator_bench.cpp DEPS visorder::render)
 endif()
+
+if(TARGET visorder_sort AND TARGET visorder_families)
+  visorder_bench_program(sort SOURCES sort_bench.cpp DEPS visorder::sort visorder_families)
+  target_include_directories(bench_sort PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
