@@ -1,6 +1,10 @@
 // The exact fallbacks of every filtered predicate. This is the one translation unit of lib/ that
 // includes CGAL: CGAL::Mpzf represents every double exactly and adds, subtracts and multiplies
 // without rounding, so each polynomial below is evaluated exactly from the double inputs.
+// Only Mpzf (exact ring operations) is used here, never interval arithmetic, so CGAL's start-up
+// check of the rounding mode is not needed; disabling it keeps programs runnable under
+// valgrind, which does not emulate rounding modes.
+#define CGAL_DISABLE_ROUNDING_MATH_CHECK 1
 #include <CGAL/Mpzf.h>
 
 #include <cmath>

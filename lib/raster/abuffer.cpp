@@ -17,6 +17,7 @@ void PixTile::reset(const PixelRect& rect) {
     rect_ = rect;
     heads_.assign(static_cast<std::size_t>(rect.area()), -1);
     pool_.clear();
+    pool_.reserve(static_cast<std::size_t>(rect.area()) * 4);
 }
 
 std::size_t PixTile::memory_bytes() const {
@@ -52,9 +53,9 @@ void PixTile::insert(int i, int j, const PixelHit& hit, int32_t face, const std:
     ++stats.fragments;
     const std::size_t p = static_cast<std::size_t>(j - rect_.y0) * static_cast<std::size_t>(rect_.x1 - rect_.x0 + 1) +
                           static_cast<std::size_t>(i - rect_.x0);
-    // The stored error is rounded up to float; infinite bounds stay infinite.
-    float err = static_cast<float>(hit.t_err);
-    if (static_cast<double>(err) < hit.t_err) err = std::nextafter(err, std::numeric_limits<float>::infinity());
+    // The stored error is rounded up to float: one rounding to nearest errs by at most 2^-24
+    // relative, which the factor 1 + 2^-22 covers (infinite bounds stay infinite).
+    auto err = static_cast<float>(hit.t_err * (1.0 + 0x1p-22));
     Entry x{hit.t, err, face, -1, false};
     auto idx = static_cast<int32_t>(pool_.size());
     int32_t prev = -1, cur = heads_[p];
@@ -84,6 +85,19 @@ bool PixTile::arrange(int32_t head, const std::vector<PixFace>& faces, PixStats&
     seq_.clear();
     bool ok = true;
     Sign expect = Sign::negative;
+    // Fast path: no equal depths, the list order is the order.
+    bool ties = false;
+    for (int32_t e = head; e >= 0; e = pool_[static_cast<std::size_t>(e)].next) {
+        const Entry& x = pool_[static_cast<std::size_t>(e)];
+        ties = ties || x.tie_next;
+        seq_.push_back(x.face);
+        ok = ok && faces[static_cast<std::size_t>(x.face)].facing == expect;
+        expect = -faces[static_cast<std::size_t>(x.face)].facing;
+    }
+    if (!ties) return ok;
+    seq_.clear();
+    ok = true;
+    expect = Sign::negative;
     for (int32_t e = head; e >= 0;) {
         group_.clear();
         group_.push_back(pool_[static_cast<std::size_t>(e)].face);
