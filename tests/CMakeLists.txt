@@ -45,3 +45,8 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
   add_subdirectory(apps)
 endif()
+
+# The installed CMake package works for a downstream project.
+add_test(NAME install.find_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh
+         ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install)
+set_tests_properties(install.find_package PROPERTIES LABELS install TIMEOUT 600)
