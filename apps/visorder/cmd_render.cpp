@@ -1,0 +1,145 @@
+// visorder render MESH --view V --out IMG: the software cell-projection volume renderer.
+#include "common.h"
+#include "core/error.h"
+#include "core/timer.h"
+#include "format.h"
+#include "image_out.h"
+#include "mesh/topology.h"
+#include "order_file.h"
+#include "render/renderer.h"
+#include "report.h"
+#include "sort/sorter.h"
+#include "tf_arg.h"
+#include "view_arg.h"
+
+#include <ostream>
+
+namespace vo::cli {
+
+namespace {
+
+const char* kHelp =
+    R"HELP(usage: visorder render MESH --view V --out IMG [--tf TF] [--mode ea|xray|mip]
+                      [--integrator I] [--sorter S | --order FILE] [--threads N] [--size WxH]
+                      [--background R,G,B] [--scalar NAME] [--json]
+
+Renders the mesh with the software cell-projection renderer: cells composited back to front in
+the order of a sorter (default sxmpvo) or of an order file, each cell's projection scanned at
+pixel centres with the exact coverage and top-left rule of the sorter's A-buffer, each ray
+segment integrated exactly (SPEC §4). The X-ray and maximum-intensity modes need no order and
+run no sort.
+
+options:
+  --view V         a view JSON file, inline JSON, or auto[:X,Y,Z] (see visorder sort --help)
+  --out IMG        .png (8-bit over the background), .npy (float32 premultiplied RGBA, for
+                   comparisons) or .pfm
+  --tf TF          a transfer function JSON file, inline JSON ({"points": [[s,r,g,b,tau],...]}),
+                   or a preset: default, grey, helix (default: default)
+  --mode M         ea (emission-absorption, default), xray (order-independent), mip
+  --integrator I   exact (default), piecewise_constant, riemann:N
+  --sorter S       the order's sorter (default sxmpvo); see visorder sort --help
+  --order FILE     composite in this order instead (one file cell id per line, back to front)
+  --threads N      threads (bands of rows) for sorting and rendering (default 1; 0: all)
+  --background RGB the PNG background, components in [0, 1] (default 0,0,0)
+  --json           print a JSON report
+
+exit status: 0 done; 1 the sorter found the view cyclic (the image is still written); 2 bad usage;
+3 invalid input; 4 a resource limit.
+
+examples:
+  visorder render helix.vtk --view auto:0,1,0.3 --tf helix --out helix.png
+  visorder render mesh.vtk --view view.json --order my_order.txt --out mine.npy
+  visorder render mesh.vtk --view auto --mode xray --out xray.png
+)HELP";
+
+float parse_component(const std::string& s) { return static_cast<float>(parse_real(s, "render: --background", 0, 1)); }
+
+int run_render(const std::vector<std::string>& argv, Io& io) {
+    Args args("render", argv,
+              {{"view", true}, {"out", true}, {"tf", true}, {"mode", true}, {"integrator", true},
+               {"sorter", true}, {"order", true}, {"threads", true}, {"size", true},
+               {"background", true}, {"scalar", true}, {"json", false}});
+    const std::string& path = args.positional(0, "MESH (the mesh to render)");
+    args.expect_positionals(1);
+    if (!args.value("view")) throw UsageError("render: missing --view V");
+    if (!args.value("out")) throw UsageError("render: missing --out IMG");
+    args.exclusive("sorter", "order");
+    const std::string out = *args.value("out");
+    check_image_path(out, "render");
+    RenderOptions opt;
+    opt.mode = parse_render_mode(args.value("mode").value_or("ea"));
+    opt.threads = threads_option(args);
+    opt.integrator = Integrator::parse(args.value("integrator").value_or("exact"), "--integrator");
+    if (!needs_order(opt.mode) && (args.value("sorter") || args.value("order")))
+        throw UsageError("render: --mode " + std::string(to_string(opt.mode)) + " needs no order: drop --sorter/--order");
+    std::string sorter_name = needs_order(opt.mode) && !args.value("order") ? checked_sorter_name(args) : "";
+    float bg[3] = {0, 0, 0};
+    if (auto b = args.value("background")) {
+        Vec3 c = parse_vec3(*b, "render: --background");
+        bg[0] = parse_component(std::to_string(c.x)), bg[1] = parse_component(std::to_string(c.y)),
+        bg[2] = parse_component(std::to_string(c.z));
+    }
+    ViewArg view_arg(*args.value("view"), "render");
+    double read_s = 0;
+    Mesh mesh = load_mesh(path, args.value("scalar").value_or(""), io, read_s);
+    if (mesh.point_scalars.empty()) io.err << "visorder: " << path << ": no scalar field: rendering a constant field\n";
+    TransferFunction tf = resolve_tf(args.value("tf").value_or("default"), mesh, "render");
+    View view = view_arg.resolve(mesh.bounds(), size_option(args));
+    Camera cam(view, view_arg.label());
+    Stopwatch clock;
+    Topology topo(mesh);
+    double topo_s = clock.lap();
+    std::vector<int32_t> order;
+    bool cyclic = false;
+    SortStats sort_stats;
+    if (args.value("order")) {
+        order = read_order_file(*args.value("order"), mesh);
+    } else if (needs_order(opt.mode)) {
+        SortOptions so;
+        so.threads = opt.threads;
+        SortResult r = make_sorter(sorter_name, topo)->sort(cam, so);
+        order = std::move(r.order), cyclic = r.cyclic(), sort_stats = r.stats;
+    }
+    double sort_s = clock.lap();
+    RenderStats st;
+    Image img = Renderer(topo).render(cam, tf, needs_order(opt.mode) ? &order : nullptr, opt, &st);
+    double render_s = clock.lap();
+    write_image(img, out, bg);
+    if (args.flag("json")) {
+        JsonWriter w;
+        w.begin_object().field("mesh", path).field("out", out).field("mode", to_string(opt.mode));
+        w.field("integrator", opt.integrator.name()).field("order", args.value("order").value_or(sorter_name));
+        w.key("view");
+        write_view(w, view);
+        w.field("fragments", st.fragments).field("eye_segments", st.eye_segments).field("unpaired", st.unpaired);
+        w.field("cyclic", cyclic).field("exact_fallbacks", st.exact.total());
+        w.key("times_s").begin_object().field("read", read_s).field("topology", topo_s).field("sort", sort_s);
+        w.field("render", render_s).end_object();
+        w.field("fragments_per_s", render_s > 0 ? static_cast<double>(st.fragments) / render_s : 0.0);
+        w.end_object();
+        emit_json(io, w);
+    } else {
+        io.out << "render " << path << ": " << view.width << "x" << view.height << " " << to_string(view.projection)
+               << ", " << to_string(opt.mode) << ", integrator " << opt.integrator.name() << "\n";
+        io.out << row("order", args.value("order") ? *args.value("order")
+                                                    : (needs_order(opt.mode) ? sorter_name : std::string("none needed")));
+        io.out << row("read, topology", format_seconds(read_s) + ", " + format_seconds(topo_s));
+        if (needs_order(opt.mode)) io.out << row("sort", format_seconds(sort_s) + (cyclic ? " (CYCLIC view)" : ""));
+        io.out << row("render", format_seconds(render_s) + ", " + group(st.fragments) + " fragments (" +
+                                    format_real(render_s > 0 ? static_cast<double>(st.fragments) / render_s / 1e6 : 0.0) +
+                                    " M/s)");
+        io.out << row("exact fallbacks", group(static_cast<int64_t>(st.exact.total())));
+        io.out << "  wrote " << out << "\n";
+    }
+    if (cyclic) {
+        io.err << "visorder: render: the view is cyclic: no order is image-space correct; see visorder cycles\n";
+        return 1;
+    }
+    return 0;
+}
+
+const CommandRegistrar kRender({"render", "the software cell-projection volume renderer", kHelp, 40, run_render});
+
+} // namespace
+
+} // namespace vo::cli
