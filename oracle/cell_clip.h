@@ -1,0 +1,80 @@
+#pragma once
+// The exact ray-cell test of the oracle (internal): which segments of one pixel ray lie in one
+// cell's interior, for the ray of doubles itself. See oracle/README.md for the method:
+//  - a triangle is crossed by the ray when the three edge signs det(a - o, b - o, d) agree
+//    (ray_side); a zero sign (the ray meets an edge or a vertex) is resolved by the symbolic
+//    perturbation of the pixel's sample point infinitesimally right, then down, which is the
+//    top-left rule of SPEC §2 and picks exactly one of the triangles around an edge or vertex;
+//  - a convex cell is met iff it has a crossed front triangle and a crossed back triangle whose
+//    plane parameters are strictly ordered (ties are grazes), and the ray lies in none of its
+//    face planes; perspective rays keep t > 0;
+//  - any cell (non-convex ones always) can be traced by the general algorithm: the winding
+//    number along the perturbed line from the crossings, minus the stretches where the ray lies
+//    in one of the cell's face triangles.
+#include <cstdint>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "oracle/cell_table.h"
+#include "oracle/oracle.h"
+#include "predicates/predicates.h"
+#include "raster/ray_hit.h"
+#include "view/view.h"
+
+namespace vo::oracle_detail {
+
+// One pixel ray with the camera vectors of its perturbation.
+struct RayFrame {
+    Ray ray;
+    bool perspective = true;
+    Vec3 right, up, forward;
+};
+
+struct RawSegment {
+    int32_t cell;
+    EndCode in, out;
+    double t_in, t_out, s_in, s_out;
+};
+
+// Thread-local counters of the ray-cell tests (merged into OracleStats).
+struct ClipCounters {
+    std::uint64_t edge_vertex = 0, grazes = 0, coplanar = 0, eye_clipped = 0, general_tests = 0;
+    std::uint64_t winding_inconsistent = 0;
+};
+
+// Exact comparisons and approximate values of segment ends on one ray. A plane end carries the
+// sign of N.d of its triangle: entering ends (t_in) are front-facing (-), exiting ends (+).
+class EndGeometry {
+public:
+    EndGeometry(const Mesh& mesh, const CellTable& cells, double filter_scale)
+        : mesh_(mesh), cells_(cells), scale_(filter_scale) {}
+
+    // Exact: sign(t(a) - t(b)).
+    Sign compare(EndCode a, Sign sigma_a, EndCode b, Sign sigma_b, const RayFrame& f,
+                 ExactContext& ctx) const;
+    // Exact: sign(t) of a plane end with N.d sign sigma.
+    Sign plane_sign(EndCode a, Sign sigma, const RayFrame& f, ExactContext& ctx) const;
+    // Approximate ray_triangle_hit values (t, s) of a plane end, in canonical vertex order.
+    RayHit plane_hit(int32_t tri, const RayFrame& f) const;
+    // Approximate t and s of an edge-line end.
+    RayHit edge_line_hit(EndCode code, const RayFrame& f) const;
+
+    const Mesh& mesh() const { return mesh_; }
+    const CellTable& cells() const { return cells_; }
+    const Vec3& point(int32_t tri, int corner) const;
+    double scalar(int32_t vertex) const {
+        return mesh_.point_scalars.empty() ? 0.0 : mesh_.point_scalars[static_cast<std::size_t>(vertex)];
+    }
+
+private:
+    const Mesh& mesh_;
+    const CellTable& cells_;
+    double scale_;
+};
+
+// Appends the segments of ray `f` in cell `c` (none, one, or several for a non-convex cell),
+// unordered across cells. Exact coverage; approximate values.
+void clip_cell(const EndGeometry& g, int32_t c, const RayFrame& f, bool force_general,
+               ExactContext& ctx, ClipCounters& counters, std::vector<RawSegment>& out);
+
+}  // namespace vo::oracle_detail

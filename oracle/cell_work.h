@@ -1,0 +1,113 @@
+#pragma once
+// The scratch state of one ray-cell test (internal to oracle/cell_clip*.cpp): lazily computed,
+// shared edge signs and the classification of a cell triangle against the perturbed ray.
+#include <algorithm>
+#include <span>
+
+#include "core/check.h"
+#include "oracle/cell_clip.h"
+#include "raster/ray_hit.h"
+
+namespace vo::oracle_detail {
+
+// ---------------------------------------------------------------------------------------------
+// Edge signs and triangle crossings.
+// ---------------------------------------------------------------------------------------------
+
+inline constexpr int8_t kUnknown = 2;
+
+// The scratch of one ray-cell test: the cell's edge signs, computed lazily and shared by the two
+// triangles of each edge.
+struct CellWork {
+    const EndGeometry& g;
+    const RayFrame& f;
+    ExactContext& ctx;
+    int32_t cell;
+    const CellGeom& geom;
+    std::span<const int32_t> ids;
+    int8_t s0[64];
+    int8_t sp[64];
+
+    CellWork(const EndGeometry& geo, const RayFrame& frame, ExactContext& c, int32_t cl)
+        : g(geo), f(frame), ctx(c), cell(cl), geom(geo.cells().cells[static_cast<std::size_t>(cl)]),
+          ids(geo.mesh().cell(static_cast<std::size_t>(cl))) {
+        VO_CHECK(geom.nedge <= 64);
+        std::fill(s0, s0 + geom.nedge, kUnknown);
+        std::fill(sp, sp + geom.nedge, kUnknown);
+    }
+    const Vec3& pt(int local) const {
+        return g.mesh().points[static_cast<std::size_t>(ids[static_cast<std::size_t>(local)])];
+    }
+    const LocalEdge& edge(int e) const { return g.cells().edges[geom.edge_begin + static_cast<uint32_t>(e)]; }
+
+    // Filtered exact: sign det(a - o, b - o, d) of the edge in its stored orientation.
+    Sign edge_sign(int e) {
+        if (s0[e] == kUnknown)
+            s0[e] = static_cast<int8_t>(to_int(ray_side(pt(edge(e).a), pt(edge(e).b), f.ray.origin, f.ray.dir, ctx)));
+        return static_cast<Sign>(s0[e]);
+    }
+    // Filtered exact: the sign of the edge for the sample point moved right by eps, then down by
+    // eps^2 (the first non-zero coefficient); zero when the edge's line passes through the eye.
+    Sign perturbed_sign(int e) {
+        if (sp[e] == kUnknown) sp[e] = static_cast<int8_t>(to_int(perturbed(pt(edge(e).a), pt(edge(e).b))));
+        return static_cast<Sign>(sp[e]);
+    }
+    Sign perturbed(const Vec3& a, const Vec3& b) {
+        const Vec3& o = f.ray.origin;
+        if (f.perspective) {  // d -> d + eps r - eps^2 u
+            Sign s = ray_side(a, b, o, f.right, ctx);
+            return s != Sign::zero ? s : -ray_side(a, b, o, f.up, ctx);
+        }
+        // o -> o + eps r - eps^2 u: det(a - o', b - o', f) = det - eps det(b - a, f, r)
+        //                                                 + eps^2 det(b - a, f, u)
+        Sign s = -det_dir(a, b, f.forward, f.right, ctx);
+        return s != Sign::zero ? s : det_dir(a, b, f.forward, f.up, ctx);
+    }
+};
+
+struct TriClass {
+    bool coplanar = false;  // the ray lies in the triangle's plane
+    bool crossed = false;   // the perturbed ray crosses the triangle
+    bool strict = true;     // ... through its interior (no edge sign was zero)
+    bool star = false;      // an edge's line passes through the eye (perspective): t = 0
+    Sign sigma = Sign::zero;  // sign(N.d): - front (entering), + back (exiting)
+};
+
+inline TriClass classify(CellWork& w, const LocalTri& t) {
+    TriClass r;
+    Sign s[3];
+    bool pos = false, neg = false;
+    for (int k = 0; k < 3; ++k) {
+        Sign e = w.edge_sign(t.e[k]);
+        s[k] = ((t.flip >> k) & 1u) ? -e : e;
+        pos = pos || s[k] == Sign::positive;
+        neg = neg || s[k] == Sign::negative;
+        if (pos && neg) return r;
+    }
+    if (!pos && !neg) {  // non-degenerate triangle: all three zero iff the line lies in its plane
+        r.coplanar = true;
+        return r;
+    }
+    r.sigma = pos ? Sign::positive : Sign::negative;
+    for (int k = 0; k < 3; ++k) {
+        if (s[k] != Sign::zero) continue;
+        r.strict = false;
+        Sign p = w.perturbed_sign(t.e[k]);
+        if ((t.flip >> k) & 1u) p = -p;
+        if (p == Sign::zero) r.star = true;
+        else if (p != r.sigma) return r;
+    }
+    r.crossed = true;
+    return r;
+}
+
+// s at t = 0 on the chord from the entry hit (t <= 0) to the exit hit, linear in t.
+inline double eye_scalar(const RayHit& in, const RayHit& out) {
+    if (!(out.t > in.t) || in.t >= 0) return in.s;
+    return in.s + (out.s - in.s) * ((0.0 - in.t) / (out.t - in.t));
+}
+
+// The general (winding-number) algorithm, cell_clip_general.cpp.
+void clip_general(CellWork& w, ClipCounters& cnt, std::vector<RawSegment>& out);
+
+}  // namespace vo::oracle_detail

@@ -1,0 +1,229 @@
+#include "oracle/oracle.h"
+
+#include <algorithm>
+#include <atomic>
+
+#include "core/check.h"
+#include "core/error.h"
+#include "core/limits.h"
+#include "core/parallel.h"
+#include "core/timer.h"
+#include "oracle/cell_clip.h"
+#include "oracle/cell_table.h"
+#include "oracle/embree_scene.h"
+
+namespace vo {
+
+using oracle_detail::ClipCounters;
+using oracle_detail::EndGeometry;
+using oracle_detail::RawSegment;
+using oracle_detail::RayFrame;
+
+namespace {
+
+// Scenes are prebuilt for eyes up to 2^10 mesh sizes away; farther views build a wider one.
+constexpr double kPrebuiltReach = 0x1p10;
+
+RayFrame frame_of(const Camera& cam, int i, int j) {
+    return {cam.pixel_ray(i, j), cam.perspective(), cam.right(), cam.up(), cam.forward()};
+}
+
+// The rows of one task and what they produced.
+struct Block {
+    std::vector<int64_t> counts;
+    std::vector<CellSegment> segments;
+    std::vector<SegmentEnds> ends;
+};
+
+struct Worker {
+    ExactContext ctx;
+    ClipCounters clip;
+    OracleStats stats;
+    std::vector<int32_t> candidates;
+    std::vector<RawSegment> raw;
+};
+
+// t_out(a) <= t_in(b), exactly.
+bool precedes(const EndGeometry& g, const RawSegment& a, const RawSegment& b, const RayFrame& f,
+              ExactContext& ctx) {
+    return g.compare(a.out, Sign::positive, b.in, Sign::negative, f, ctx) != Sign::positive;
+}
+
+bool exact_less(const EndGeometry& g, const RawSegment& a, const RawSegment& b, const RayFrame& f,
+                ExactContext& ctx) {
+    Sign s = g.compare(a.in, Sign::negative, b.in, Sign::negative, f, ctx);
+    if (s == Sign::zero) s = g.compare(a.out, Sign::positive, b.out, Sign::positive, f, ctx);
+    return s == Sign::negative || (s == Sign::zero && a.cell < b.cell);
+}
+
+// Sorts one pixel's segments by exact depth: a double sort, verified pair by pair exactly
+// (consecutive segments must be disjoint), repaired by an exact insertion sort when not.
+// Approximate t values that rounding left out of order are then raised (counted).
+void order_pixel(const EndGeometry& g, const RayFrame& f, std::vector<RawSegment>& s,
+                 ExactContext& ctx, OracleStats& st) {
+    std::sort(s.begin(), s.end(), [](const RawSegment& a, const RawSegment& b) {
+        return a.t_in < b.t_in || (a.t_in == b.t_in && a.cell < b.cell);
+    });
+    std::vector<bool> disjoint(s.size(), true);  // disjoint[k]: segment k - 1 ends before k
+    bool sorted = true;
+    for (std::size_t k = 1; k < s.size() && sorted; ++k) sorted = precedes(g, s[k - 1], s[k], f, ctx);
+    if (!sorted) {
+        ++st.depth_fixes;
+        for (std::size_t i = 1; i < s.size(); ++i)
+            for (std::size_t j = i; j > 0 && exact_less(g, s[j], s[j - 1], f, ctx); --j)
+                std::swap(s[j], s[j - 1]);
+        for (std::size_t k = 1; k < s.size(); ++k) {
+            disjoint[k] = precedes(g, s[k - 1], s[k], f, ctx);
+            st.overlapping_pairs += disjoint[k] ? 0 : 1;
+        }
+    }
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        if (k > 0 && disjoint[k] && s[k].t_in < s[k - 1].t_out) {
+            s[k].t_in = s[k - 1].t_out;
+            ++st.rounding_clamps;
+        }
+        if (s[k].t_out < s[k].t_in) {
+            s[k].t_out = s[k].t_in;
+            ++st.rounding_clamps;
+        }
+    }
+}
+
+void trace_pixel(const EmbreeScene& scene, const EndGeometry& g, const RayFrame& f,
+                 bool force_general, Worker& w, Block& out) {
+    w.candidates.clear();
+    w.raw.clear();
+    if (!scene.candidates(f.ray, w.candidates)) ++w.stats.rays_culled;
+    w.stats.candidates += w.candidates.size();
+    std::sort(w.candidates.begin(), w.candidates.end());
+    auto last = std::unique(w.candidates.begin(), w.candidates.end());
+    w.stats.dedups += static_cast<std::uint64_t>(w.candidates.end() - last);
+    w.candidates.erase(last, w.candidates.end());
+    for (int32_t c : w.candidates) clip_cell(g, c, f, force_general, w.ctx, w.clip, w.raw);
+    order_pixel(g, f, w.raw, w.ctx, w.stats);
+    out.counts.push_back(static_cast<int64_t>(w.raw.size()));
+    for (const RawSegment& r : w.raw) {
+        out.segments.push_back({r.cell, r.t_in, r.t_out, r.s_in, r.s_out});
+        out.ends.push_back({r.in, r.out});
+    }
+}
+
+void merge_counters(OracleStats& st, const Worker& w) {
+    st.rays_culled += w.stats.rays_culled;
+    st.candidates += w.stats.candidates;
+    st.dedups += w.stats.dedups;
+    st.depth_fixes += w.stats.depth_fixes;
+    st.rounding_clamps += w.stats.rounding_clamps;
+    st.overlapping_pairs += w.stats.overlapping_pairs;
+    st.edge_vertex += w.clip.edge_vertex;
+    st.grazes += w.clip.grazes;
+    st.coplanar += w.clip.coplanar;
+    st.eye_clipped += w.clip.eye_clipped;
+    st.general_tests += w.clip.general_tests;
+    st.winding_inconsistent += w.clip.winding_inconsistent;
+    st.exact += w.ctx.stats;
+}
+
+PixelLists merge_blocks(int width, int height, std::vector<Block>& blocks) {
+    PixelLists out;
+    out.width = width, out.height = height;
+    std::size_t total = 0;
+    for (const Block& b : blocks) total += b.segments.size();
+    out.offsets.reserve(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) + 1);
+    out.segments.reserve(total);
+    out.ends.reserve(total);
+    for (Block& b : blocks) {
+        for (int64_t n : b.counts) out.offsets.push_back(out.offsets.back() + n);
+        out.segments.insert(out.segments.end(), b.segments.begin(), b.segments.end());
+        out.ends.insert(out.ends.end(), b.ends.begin(), b.ends.end());
+        b = Block{};
+    }
+    return out;
+}
+
+}  // namespace
+
+Oracle::Oracle(const Mesh& mesh, const Topology& topology, OracleOptions options)
+    : mesh_(&mesh), topology_(&topology), options_(options) {
+    Stopwatch sw;
+    cells_ = std::make_unique<CellTable>(mesh, topology);
+    SceneFrame frame = SceneFrame::of(mesh);
+    frame_centre_ = frame.centre;
+    frame_scale_ = frame.scale;
+    double margin = EmbreeScene::kBaseMargin + 0x1p-46 * kPrebuiltReach;
+    scene_ = std::make_unique<EmbreeScene>(mesh, *cells_, frame, margin);
+    build_seconds_ = sw.seconds();
+}
+
+Oracle::~Oracle() = default;
+
+PixelLists Oracle::trace(const Camera& camera, unsigned threads) const {
+    Stopwatch sw;
+    threads = std::max(1u, threads);
+    int width = camera.width(), height = camera.height();
+    if (static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > default_limits().max_pixels)
+        throw ResourceError("oracle: image of " + std::to_string(width) + "x" + std::to_string(height) +
+                            " pixels exceeds the pixel limit");
+    SceneFrame frame{frame_centre_, frame_scale_};
+    const EmbreeScene* scene = scene_.get();
+    std::unique_ptr<EmbreeScene> wide;
+    double need = EmbreeScene::required_margin(camera, frame);
+    if (need > scene->margin()) {
+        wide = std::make_unique<EmbreeScene>(*mesh_, *cells_, frame, need);
+        scene = wide.get();
+    }
+    EndGeometry geo(*mesh_, *cells_, std::fmax(1.0, frame_scale_));
+    int rows = std::max(1, options_.rows_per_task);
+    std::vector<Block> blocks(static_cast<std::size_t>((height + rows - 1) / rows));
+    std::vector<Worker> workers(threads);
+    std::atomic<std::size_t> next{0};
+    parallel_for(threads, threads, [&](std::size_t b, std::size_t e, unsigned) {
+        for (std::size_t t = b; t < e; ++t) {
+            for (std::size_t k; (k = next.fetch_add(1)) < blocks.size();) {
+                int j0 = static_cast<int>(k) * rows, j1 = std::min(height, j0 + rows);
+                for (int j = j0; j < j1; ++j)
+                    for (int i = 0; i < width; ++i)
+                        trace_pixel(*scene, geo, frame_of(camera, i, j), options_.force_general,
+                                    workers[t], blocks[k]);
+            }
+        }
+    });
+    PixelLists out = merge_blocks(width, height, blocks);
+    OracleStats& st = out.stats;
+    st.threads = threads;
+    st.rays = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
+    st.segments = out.segments.size();
+    for (const Worker& w : workers) merge_counters(st, w);
+    st.margin = scene->margin();
+    st.scene_rebuilt = wide != nullptr;
+    st.trace_seconds = sw.seconds();
+    return out;
+}
+
+std::int64_t Oracle::validate_exact(const PixelLists& lists, const Camera& camera) const {
+    VO_CHECK(lists.width == camera.width() && lists.height == camera.height());
+    EndGeometry geo(*mesh_, *cells_, std::fmax(1.0, frame_scale_));
+    ExactContext ctx;
+    std::int64_t bad = 0;
+    for (int j = 0; j < lists.height; ++j) {
+        for (int i = 0; i < lists.width; ++i) {
+            RayFrame f = frame_of(camera, i, j);
+            auto ends = lists.ends_at(lists.pixel_index(i, j));
+            for (std::size_t k = 0; k < ends.size(); ++k) {
+                if (geo.compare(ends[k].in, Sign::negative, ends[k].out, Sign::positive, f, ctx) != Sign::negative)
+                    ++bad;
+                else if (k > 0 && geo.compare(ends[k - 1].out, Sign::positive, ends[k].in,
+                                              Sign::negative, f, ctx) == Sign::positive)
+                    ++bad;
+            }
+        }
+    }
+    return bad;
+}
+
+std::size_t Oracle::num_triangles() const { return cells_->tris.size(); }
+std::array<int32_t, 3> Oracle::triangle(int32_t tri) const { return cells_->vertex_ids(*mesh_, tri); }
+int32_t Oracle::triangle_cell(int32_t tri) const { return cells_->tri_cell[static_cast<std::size_t>(tri)]; }
+std::int64_t Oracle::nonconvex_cells() const { return cells_->nonconvex; }
+
+}  // namespace vo

@@ -1,0 +1,39 @@
+#pragma once
+// The verify side of the oracle: checks a visibility order against the exact pixel lists.
+// An order (SPEC §2) is a permutation of all cells, back to front; it violates a pixel when a
+// cell met nearer along the pixel's ray comes before a farther one. Exact, given exact lists.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "oracle/oracle.h"
+
+namespace vo {
+
+struct OrderViolation {
+    int i, j;                 // the pixel
+    int32_t near_cell;        // met nearer along the ray, yet placed before ...
+    int32_t far_cell;         // ... this cell, met farther (back to front needs it first)
+};
+
+struct OrderCheck {
+    int64_t pixels = 0;            // pixels checked
+    int64_t covered_pixels = 0;    // pixels whose ray meets at least one cell
+    int64_t violating_pixels = 0;  // pixels with at least one violation
+    int64_t violating_pairs = 0;   // consecutive (near, far) segment pairs out of order
+    std::vector<OrderViolation> first;  // the first few, in pixel order
+    bool ok() const { return violating_pixels == 0; }
+};
+
+// Throws InputError (source "order") unless `order` is a permutation of [0, num_cells).
+void check_permutation(std::span<const int32_t> order, std::size_t num_cells);
+
+// Counts the pixels where the order composites a nearer cell before a farther one (each pair of
+// consecutive segments of different cells is tested; a pixel list is in the order's favour iff
+// every such pair is). Keeps the first `max_examples` violations.
+OrderCheck check_order(const PixelLists& lists, std::span<const int32_t> order,
+                       std::size_t num_cells, std::size_t max_examples = 10);
+
+void write_json(JsonWriter& w, const OrderCheck& c);
+
+}  // namespace vo
