@@ -120,6 +120,9 @@ void clip_convex(CellWork& w, ClipCounters& cnt, std::vector<RawSegment>& out) {
         touched_edge = touched_edge || !cl.strict;
         keep_extreme(w, cl.sigma == Sign::negative ? front : back,
                      static_cast<int32_t>(w.geom.tri_begin + k), cl);
+        // Strict entry and exit found: a line through a convex cell crosses its boundary only
+        // there, and lies in none of its face planes (README.md), so the rest cannot matter.
+        if (front.tri >= 0 && back.tri >= 0 && front.strict && back.strict) break;
     }
     if (touched_edge) ++cnt.edge_vertex;
     if (front.tri < 0 || back.tri < 0) {

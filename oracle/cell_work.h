@@ -25,26 +25,57 @@ struct CellWork {
     int32_t cell;
     const CellGeom& geom;
     std::span<const int32_t> ids;
+    // Per cell vertex v: p = v - o, q = p x d, the magnitudes of q's monomials, max |p_i|.
+    struct VertexRay {
+        Vec3 p, q, mq;
+        double m;
+    };
+    VertexRay vr[8];
+    double dmax;
     int8_t s0[64];
     int8_t sp[64];
 
     CellWork(const EndGeometry& geo, const RayFrame& frame, ExactContext& c, int32_t cl)
         : g(geo), f(frame), ctx(c), cell(cl), geom(geo.cells().cells[static_cast<std::size_t>(cl)]),
           ids(geo.mesh().cell(static_cast<std::size_t>(cl))) {
-        VO_CHECK(geom.nedge <= 64);
+        VO_CHECK(geom.nedge <= 64 && ids.size() <= 8);
         std::fill(s0, s0 + geom.nedge, kUnknown);
         std::fill(sp, sp + geom.nedge, kUnknown);
+        const Vec3& d = f.ray.dir;
+        Vec3 ad = abs(d);
+        dmax = std::max({ad.x, ad.y, ad.z});
+        for (std::size_t k = 0; k < ids.size(); ++k) {
+            VertexRay& v = vr[k];
+            v.p = pt(static_cast<int>(k)) - f.ray.origin;
+            v.q = cross(v.p, d);
+            Vec3 ap = abs(v.p);
+            v.mq = {ap.y * ad.z + ap.z * ad.y, ap.z * ad.x + ap.x * ad.z, ap.x * ad.y + ap.y * ad.x};
+            v.m = std::max({ap.x, ap.y, ap.z});
+        }
     }
     const Vec3& pt(int local) const {
         return g.mesh().points[static_cast<std::size_t>(ids[static_cast<std::size_t>(local)])];
     }
     const LocalEdge& edge(int e) const { return g.cells().edges[geom.edge_begin + static_cast<uint32_t>(e)]; }
 
-    // Filtered exact: sign det(a - o, b - o, d) of the edge in its stored orientation.
+    // Filtered exact: sign det(a - o, b - o, d) of the edge in its stored orientation, evaluated
+    // as p_a . (p_b x d) from the per-vertex values: every monomial has 7 roundings on its path
+    // (2 differences, product and subtraction in q, product, 2 additions), as in ray_side, with
+    // magnitude |p_a| . mq_b; the exact fallback is ray_side's.
     Sign edge_sign(int e) {
-        if (s0[e] == kUnknown)
-            s0[e] = static_cast<int8_t>(to_int(ray_side(pt(edge(e).a), pt(edge(e).b), f.ray.origin, f.ray.dir, ctx)));
+        if (s0[e] == kUnknown) s0[e] = static_cast<int8_t>(to_int(compute_edge_sign(edge(e))));
         return static_cast<Sign>(s0[e]);
+    }
+    Sign compute_edge_sign(const LocalEdge& e) {
+        const VertexRay &a = vr[e.a], &b = vr[e.b];
+        double value = dot(a.p, b.q);
+        double mag = dot(abs(a.p), b.mq);
+        double fmax = std::max({a.m, b.m, dmax});
+        bool certain;
+        Sign s = detail::filter(value, mag, fmax, 7, 3, certain);
+        if (certain) return s;
+        return resolve(ctx, PredicateKind::ray_side, s,
+                       [&] { return exact::ray_side(pt(e.a), pt(e.b), f.ray.origin, f.ray.dir); });
     }
     // Filtered exact: the sign of the edge for the sample point moved right by eps, then down by
     // eps^2 (the first non-zero coefficient); zero when the edge's line passes through the eye.
