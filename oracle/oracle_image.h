@@ -1,0 +1,29 @@
+#pragma once
+// The oracle's reference image (SPEC §4): each pixel's exact segment list composited back to
+// front with the shared segment integrator (lib/render/integrator.h), premultiplied RGBA, row
+// 0 at the top. Coverage and order are exact (oracle.h); the colour is exact for the model up
+// to the integrator's rounding, with the segments' approximate t and s (ray_triangle_hit), so
+// that the renderer, which composites the same values with the same integrator, differs from
+// this image only through order or coverage.
+#include <vector>
+
+#include "oracle/oracle.h"
+#include "render/integrator.h"
+#include "render/transfer_function.h"
+
+namespace vo {
+
+struct OracleImage {
+    int width = 0, height = 0;
+    std::vector<SegmentRGBA> pixels;  // row-major, premultiplied
+    const SegmentRGBA& at(int i, int j) const {
+        return pixels[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)];
+    }
+};
+
+// Per pixel: C = over(segment, C) from the farthest segment to the nearest, each segment
+// integrated over its world length (t_out - t_in) |dir| from s_in (near end) to s_out.
+OracleImage oracle_image(const PixelLists& lists, const Camera& camera, const TransferFunction& tf,
+                         const Integrator& integrator = {}, unsigned threads = 1);
+
+}  // namespace vo
