@@ -1,12 +1,12 @@
 #include "oracle/cell_clip.h"
 
-#include <algorithm>
-
 #include "core/check.h"
 #include "oracle/cell_work.h"
 #include "oracle/depth.h"
 #include "oracle/exact_params.h"
 #include "raster/ray_hit.h"
+
+#include <algorithm>
 
 namespace vo::oracle_detail {
 
@@ -39,14 +39,15 @@ oracle_exact::ParamDef param_def(const EndGeometry& g, EndCode code) {
     return p;
 }
 
-}  // namespace
+} // namespace
 
 Sign EndGeometry::compare(EndCode a, Sign sigma_a, EndCode b, Sign sigma_b, const RayFrame& f,
                           ExactContext& ctx) const {
     if (a == b) return Sign::zero;
     if (a >= 0 && b >= 0) {
-        if (cells_.tri_geo[static_cast<std::size_t>(a)] == cells_.tri_geo[static_cast<std::size_t>(b)])
-            return Sign::zero;  // the two copies of one interior triangle
+        if (cells_.tri_geo[static_cast<std::size_t>(a)] ==
+            cells_.tri_geo[static_cast<std::size_t>(b)])
+            return Sign::zero; // the two copies of one interior triangle
         return compare_plane_hits(point(a, 0), point(a, 1), point(a, 2), sigma_a, point(b, 0),
                                   point(b, 1), point(b, 2), sigma_b, f.ray.origin, f.ray.dir,
                                   scale_, ctx);
@@ -61,16 +62,17 @@ Sign EndGeometry::compare(EndCode a, Sign sigma_a, EndCode b, Sign sigma_b, cons
 RayHit EndGeometry::plane_hit(int32_t tri, const RayFrame& f) const {
     auto ids = cells_.canonical_ids(mesh_, tri);
     const auto& p = mesh_.points;
-    return ray_triangle_hit(f.ray, p[static_cast<std::size_t>(ids[0])], p[static_cast<std::size_t>(ids[1])],
-                            p[static_cast<std::size_t>(ids[2])], scalar(ids[0]), scalar(ids[1]),
-                            scalar(ids[2]));
+    return ray_triangle_hit(
+        f.ray, p[static_cast<std::size_t>(ids[0])], p[static_cast<std::size_t>(ids[1])],
+        p[static_cast<std::size_t>(ids[2])], scalar(ids[0]), scalar(ids[1]), scalar(ids[2]));
 }
 
 RayHit EndGeometry::edge_line_hit(EndCode code, const RayFrame& f) const {
     SegmentEnd e = decode_end(code);
     double t = oracle_exact::value(param_def(*this, code), f.ray.origin, f.ray.dir);
     auto ids = cells_.vertex_ids(mesh_, e.tri);
-    int32_t va = ids[static_cast<std::size_t>(e.edge)], vb = ids[static_cast<std::size_t>((e.edge + 1) % 3)];
+    int32_t va = ids[static_cast<std::size_t>(e.edge)],
+            vb = ids[static_cast<std::size_t>((e.edge + 1) % 3)];
     const Vec3& a = mesh_.points[static_cast<std::size_t>(va)];
     Vec3 ab = mesh_.points[static_cast<std::size_t>(vb)] - a;
     Vec3 x = f.ray.origin + t * f.ray.dir;
@@ -78,7 +80,6 @@ RayHit EndGeometry::edge_line_hit(EndCode code, const RayFrame& f) const {
     double lambda = len2 > 0 ? std::clamp(dot(x - a, ab) / len2, 0.0, 1.0) : 0.0;
     return {t, scalar(va) + lambda * (scalar(vb) - scalar(va))};
 }
-
 
 // ---------------------------------------------------------------------------------------------
 // Convex cells.
@@ -112,7 +113,7 @@ void clip_convex(CellWork& w, ClipCounters& cnt, std::vector<RawSegment>& out) {
         const LocalTri& t = w.g.cells().tris[w.geom.tri_begin + k];
         if (t.degenerate) continue;
         TriClass cl = classify(w, t);
-        if (cl.coplanar) {  // in a supporting plane: no interior point on the line
+        if (cl.coplanar) { // in a supporting plane: no interior point on the line
             ++cnt.coplanar;
             return;
         }
@@ -138,7 +139,8 @@ void clip_convex(CellWork& w, ClipCounters& cnt, std::vector<RawSegment>& out) {
     // Two strict crossings of a convex cell are its entry and exit, distinct points; otherwise
     // the ray may only touch the cell at an edge or vertex (a graze).
     if (!clipped && !(front.strict && back.strict) &&
-        w.g.compare(front.tri, Sign::negative, back.tri, Sign::positive, f, w.ctx) != Sign::negative) {
+        w.g.compare(front.tri, Sign::negative, back.tri, Sign::positive, f, w.ctx) !=
+            Sign::negative) {
         ++cnt.grazes;
         return;
     }
@@ -153,14 +155,16 @@ void clip_convex(CellWork& w, ClipCounters& cnt, std::vector<RawSegment>& out) {
     out.push_back(s);
 }
 
-}  // namespace
+} // namespace
 
 void clip_cell(const EndGeometry& g, int32_t c, const RayFrame& f, bool force_general,
                ExactContext& ctx, ClipCounters& counters, std::vector<RawSegment>& out) {
     CellWork w(g, f, ctx, c);
-    if (w.geom.ntri == 0) return;  // degenerate cell: no interior
-    if (w.geom.convex && !force_general) clip_convex(w, counters, out);
-    else clip_general(w, counters, out);
+    if (w.geom.ntri == 0) return; // degenerate cell: no interior
+    if (w.geom.convex && !force_general)
+        clip_convex(w, counters, out);
+    else
+        clip_general(w, counters, out);
 }
 
-}  // namespace vo::oracle_detail
+} // namespace vo::oracle_detail

@@ -11,9 +11,6 @@
 //  - any cell (non-convex ones always) can be traced by the general algorithm: the winding
 //    number along the perturbed line from the crossings, minus the stretches where the ray lies
 //    in one of the cell's face triangles.
-#include <cstdint>
-#include <vector>
-
 #include "mesh/mesh.h"
 #include "oracle/cell_table.h"
 #include "oracle/oracle.h"
@@ -21,13 +18,57 @@
 #include "raster/ray_hit.h"
 #include "view/view.h"
 
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
 namespace vo::oracle_detail {
+
+// The exact fallbacks of edge signs on the current ray, keyed by the edge's global vertex ids
+// (smaller first), so that the cells sharing an edge evaluate it exactly once per ray. A small
+// open-addressing table, invalidated per ray by a generation counter; when a probe finds no
+// room the result is simply not cached.
+class EdgeSignCache {
+  public:
+    static constexpr int8_t kNone = 2;
+    struct Entry {
+        uint64_t key = 0;
+        uint32_t gen = 0;
+        int8_t s0 = kNone, sp = kNone; // unperturbed sign, perturbed sign
+    };
+    void next_ray() {
+        if (++gen_ == 0) {
+            std::fill(table_.begin(), table_.end(), Entry{});
+            gen_ = 1;
+        }
+    }
+    // The entry of edge (a, b), created empty if absent; nullptr when there is no room.
+    Entry* entry(int32_t a, int32_t b) {
+        uint64_t key =
+            (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
+        std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 52);
+        for (std::size_t k = 0; k < 8; ++k) {
+            Entry& e = table_[(h + k) & (table_.size() - 1)];
+            if (e.gen != gen_) {
+                e = {key, gen_, kNone, kNone};
+                return &e;
+            }
+            if (e.key == key) return &e;
+        }
+        return nullptr;
+    }
+
+  private:
+    std::vector<Entry> table_ = std::vector<Entry>(4096);
+    uint32_t gen_ = 1;
+};
 
 // One pixel ray with the camera vectors of its perturbation.
 struct RayFrame {
     Ray ray;
     bool perspective = true;
     Vec3 right, up, forward;
+    EdgeSignCache* cache = nullptr; // optional
 };
 
 struct RawSegment {
@@ -45,7 +86,7 @@ struct ClipCounters {
 // Exact comparisons and approximate values of segment ends on one ray. A plane end carries the
 // sign of N.d of its triangle: entering ends (t_in) are front-facing (-), exiting ends (+).
 class EndGeometry {
-public:
+  public:
     EndGeometry(const Mesh& mesh, const CellTable& cells, double filter_scale)
         : mesh_(mesh), cells_(cells), scale_(filter_scale) {}
 
@@ -63,10 +104,11 @@ public:
     const CellTable& cells() const { return cells_; }
     const Vec3& point(int32_t tri, int corner) const;
     double scalar(int32_t vertex) const {
-        return mesh_.point_scalars.empty() ? 0.0 : mesh_.point_scalars[static_cast<std::size_t>(vertex)];
+        return mesh_.point_scalars.empty() ? 0.0
+                                           : mesh_.point_scalars[static_cast<std::size_t>(vertex)];
     }
 
-private:
+  private:
     const Mesh& mesh_;
     const CellTable& cells_;
     double scale_;
@@ -77,4 +119,4 @@ private:
 void clip_cell(const EndGeometry& g, int32_t c, const RayFrame& f, bool force_general,
                ExactContext& ctx, ClipCounters& counters, std::vector<RawSegment>& out);
 
-}  // namespace vo::oracle_detail
+} // namespace vo::oracle_detail

@@ -3,10 +3,10 @@
 // the open stretches of the ray inside the cell; the stretches where the ray lies in one of the
 // cell's triangles (boundary, not interior) are then removed. Segments separated only by a point
 // where the ray touches the boundary from inside are kept as one.
-#include <vector>
-
 #include "oracle/cell_work.h"
 #include "oracle/exact_params.h"
+
+#include <vector>
 
 namespace vo::oracle_detail {
 
@@ -33,8 +33,9 @@ Sign compare_crossings(CellWork& w, const Crossing& a, const Crossing& b) {
 }
 
 std::vector<Group> sorted_groups(CellWork& w, std::vector<Crossing>& c) {
-    for (std::size_t i = 1; i < c.size(); ++i)  // insertion sort: a handful of crossings
-        for (std::size_t j = i; j > 0 && compare_crossings(w, c[j - 1], c[j]) == Sign::positive; --j)
+    for (std::size_t i = 1; i < c.size(); ++i) // insertion sort: a handful of crossings
+        for (std::size_t j = i; j > 0 && compare_crossings(w, c[j - 1], c[j]) == Sign::positive;
+             --j)
             std::swap(c[j - 1], c[j]);
     std::vector<Group> groups;
     for (std::size_t i = 0; i < c.size(); ++i) {
@@ -75,11 +76,14 @@ std::vector<Piece> winding_pieces(const std::vector<Group>& groups, bool perspec
 
 // Removes the closed stretch [lo, hi] (the ray lying in a face triangle) from every piece.
 void subtract(CellWork& w, std::vector<Piece>& pieces, EndCode lo, EndCode hi) {
-    auto cmp = [&](EndCode a, Sign sa, EndCode b, Sign sb) { return w.g.compare(a, sa, b, sb, w.f, w.ctx); };
+    auto cmp = [&](EndCode a, Sign sa, EndCode b, Sign sb) {
+        return w.g.compare(a, sa, b, sb, w.f, w.ctx);
+    };
     const Sign in = Sign::negative, out = Sign::positive, none = Sign::zero;
     std::vector<Piece> kept;
     for (const Piece& p : pieces) {
-        if (cmp(p.out, out, lo, none) != Sign::positive || cmp(p.in, in, hi, none) != Sign::negative) {
+        if (cmp(p.out, out, lo, none) != Sign::positive ||
+            cmp(p.in, in, hi, none) != Sign::negative) {
             kept.push_back(p);
             continue;
         }
@@ -108,13 +112,13 @@ void emit(CellWork& w, const std::vector<Piece>& pieces, int32_t behind, ClipCou
     }
 }
 
-}  // namespace
+} // namespace
 
 void clip_general(CellWork& w, ClipCounters& cnt, std::vector<RawSegment>& out) {
     ++cnt.general_tests;
     std::vector<Crossing> crossings;
     std::vector<int32_t> coplanar;
-    int32_t behind = -1;  // perspective: the nearest entering crossing at or behind the eye
+    int32_t behind = -1; // perspective: the nearest entering crossing at or behind the eye
     bool touched_edge = false;
     for (uint32_t k = 0; k < w.geom.ntri; ++k) {
         const LocalTri& t = w.g.cells().tris[w.geom.tri_begin + k];
@@ -124,9 +128,11 @@ void clip_general(CellWork& w, ClipCounters& cnt, std::vector<RawSegment>& out) 
         if (cl.coplanar) coplanar.push_back(tri);
         if (!cl.crossed) continue;
         touched_edge = touched_edge || !cl.strict;
-        if (w.f.perspective && (cl.star || w.g.plane_sign(tri, cl.sigma, w.f, w.ctx) != Sign::positive)) {
+        if (w.f.perspective &&
+            (cl.star || w.g.plane_sign(tri, cl.sigma, w.f, w.ctx) != Sign::positive)) {
             if (cl.sigma == Sign::negative &&
-                (behind < 0 || w.g.compare(tri, cl.sigma, behind, cl.sigma, w.f, w.ctx) == Sign::positive))
+                (behind < 0 ||
+                 w.g.compare(tri, cl.sigma, behind, cl.sigma, w.f, w.ctx) == Sign::positive))
                 behind = tri;
             continue;
         }
@@ -139,10 +145,11 @@ void clip_general(CellWork& w, ClipCounters& cnt, std::vector<RawSegment>& out) 
         if (pieces.empty()) break;
         oracle_exact::Overlap ov = oracle_exact::coplanar_overlap(
             w.g.point(tri, 0), w.g.point(tri, 1), w.g.point(tri, 2), w.f.ray.origin, w.f.ray.dir);
-        if (ov.positive) subtract(w, pieces, edge_line_end(tri, ov.lo_edge), edge_line_end(tri, ov.hi_edge));
+        if (ov.positive)
+            subtract(w, pieces, edge_line_end(tri, ov.lo_edge), edge_line_end(tri, ov.hi_edge));
     }
     if (pieces.empty() && !crossings.empty()) ++cnt.grazes;
     emit(w, pieces, behind, cnt, out);
 }
 
-}  // namespace vo::oracle_detail
+} // namespace vo::oracle_detail

@@ -1,10 +1,10 @@
 #include "oracle/cell_table.h"
 
-#include <algorithm>
-#include <string>
-
 #include "core/check.h"
 #include "core/error.h"
+
+#include <algorithm>
+#include <string>
 
 namespace vo {
 
@@ -51,7 +51,7 @@ int32_t geometric_id(const Topology& topo, std::size_t c, const std::array<int32
     return -1;
 }
 
-}  // namespace
+} // namespace
 
 namespace {
 
@@ -71,7 +71,9 @@ uint8_t cell_edge(std::vector<LocalEdge>& edges, std::size_t begin, std::span<co
 bool cell_is_convex(const Mesh& m, std::size_t c, const LocalTri* t, int ntri, ExactContext& ctx) {
     if (m.cell_types[c] == CellType::tetra) return true;
     auto ids = m.cell(c);
-    auto pt = [&](int k) { return m.points[static_cast<std::size_t>(ids[static_cast<std::size_t>(k)])]; };
+    auto pt = [&](int k) {
+        return m.points[static_cast<std::size_t>(ids[static_cast<std::size_t>(k)])];
+    };
     for (int k = 0; k < ntri; ++k) {
         if (t[k].degenerate) continue;
         for (int v = 0; v < static_cast<int>(ids.size()); ++v) {
@@ -83,7 +85,7 @@ bool cell_is_convex(const Mesh& m, std::size_t c, const LocalTri* t, int ntri, E
     return true;
 }
 
-}  // namespace
+} // namespace
 
 CellTable::CellTable(const Mesh& m, const Topology& topo) {
     VO_CHECK(topo.num_cells() == m.num_cells());
@@ -109,8 +111,9 @@ CellTable::CellTable(const Mesh& m, const Topology& topo) {
                 if (flipped) lt.flip = static_cast<uint8_t>(lt.flip | (1u << k));
             }
             const auto& p = m.points;
-            lt.degenerate = zero_area(p[static_cast<std::size_t>(t[0])], p[static_cast<std::size_t>(t[1])],
-                                      p[static_cast<std::size_t>(t[2])], ctx);
+            lt.degenerate =
+                zero_area(p[static_cast<std::size_t>(t[0])], p[static_cast<std::size_t>(t[1])],
+                          p[static_cast<std::size_t>(t[2])], ctx);
             tris.push_back(lt);
             tri_cell.push_back(static_cast<int32_t>(c));
             tri_geo.push_back(geometric_id(topo, c, t));
@@ -154,4 +157,4 @@ void CellTable::validate(const Mesh& m) const {
     }
 }
 
-}  // namespace vo
+} // namespace vo

@@ -4,13 +4,13 @@
 // edges (each triangle edge refers to one, with an orientation bit), exact zero-area flags, the
 // exact convexity of the cell, and for every triangle its cell and its geometric id (the two
 // copies of an interior triangle share one).
-#include <array>
-#include <cstdint>
-#include <vector>
-
 #include "mesh/mesh.h"
 #include "mesh/topology.h"
 #include "predicates/predicates.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
 
 namespace vo {
 
@@ -21,7 +21,7 @@ struct LocalTri {
     uint8_t v[3];
     uint8_t e[3];
     uint8_t flip;
-    uint8_t degenerate;  // exactly zero area (collinear corners): never crossed, skipped
+    uint8_t degenerate; // exactly zero area (collinear corners): never crossed, skipped
 };
 
 // An edge of a cell: local vertex indices, stored with the smaller global vertex id first.
@@ -30,18 +30,18 @@ struct LocalEdge {
 };
 
 struct CellGeom {
-    uint32_t tri_begin = 0;   // into CellTable::tris (global oracle triangle index)
-    uint32_t edge_begin = 0;  // into CellTable::edges
+    uint32_t tri_begin = 0;  // into CellTable::tris (global oracle triangle index)
+    uint32_t edge_begin = 0; // into CellTable::edges
     uint8_t ntri = 0, nedge = 0;
-    uint8_t convex = 1;  // exact: no vertex strictly outside a triangle's plane
+    uint8_t convex = 1; // exact: no vertex strictly outside a triangle's plane
 };
 
 struct CellTable {
     std::vector<CellGeom> cells;
     std::vector<LocalTri> tris;
     std::vector<LocalEdge> edges;
-    std::vector<int32_t> tri_cell;  // oracle triangle -> cell
-    std::vector<int32_t> tri_geo;   // oracle triangle -> geometric triangle id
+    std::vector<int32_t> tri_cell; // oracle triangle -> cell
+    std::vector<int32_t> tri_geo;  // oracle triangle -> geometric triangle id
     int64_t nonconvex = 0;
     ExactStats build_stats;
 
@@ -58,4 +58,4 @@ struct CellTable {
     void validate(const Mesh& mesh) const;
 };
 
-}  // namespace vo
+} // namespace vo

@@ -1,12 +1,12 @@
 #pragma once
 // The scratch state of one ray-cell test (internal to oracle/cell_clip*.cpp): lazily computed,
 // shared edge signs and the classification of a cell triangle against the perturbed ray.
-#include <algorithm>
-#include <span>
-
 #include "core/check.h"
 #include "oracle/cell_clip.h"
 #include "raster/ray_hit.h"
+
+#include <algorithm>
+#include <span>
 
 namespace vo::oracle_detail {
 
@@ -49,14 +49,17 @@ struct CellWork {
             v.p = pt(static_cast<int>(k)) - f.ray.origin;
             v.q = cross(v.p, d);
             Vec3 ap = abs(v.p);
-            v.mq = {ap.y * ad.z + ap.z * ad.y, ap.z * ad.x + ap.x * ad.z, ap.x * ad.y + ap.y * ad.x};
+            v.mq = {ap.y * ad.z + ap.z * ad.y, ap.z * ad.x + ap.x * ad.z,
+                    ap.x * ad.y + ap.y * ad.x};
             v.m = std::max({ap.x, ap.y, ap.z});
         }
     }
     const Vec3& pt(int local) const {
         return g.mesh().points[static_cast<std::size_t>(ids[static_cast<std::size_t>(local)])];
     }
-    const LocalEdge& edge(int e) const { return g.cells().edges[geom.edge_begin + static_cast<uint32_t>(e)]; }
+    const LocalEdge& edge(int e) const {
+        return g.cells().edges[geom.edge_begin + static_cast<uint32_t>(e)];
+    }
 
     // Filtered exact: sign det(a - o, b - o, d) of the edge in its stored orientation, evaluated
     // as p_a . (p_b x d) from the per-vertex values: every monomial has 7 roundings on its path
@@ -74,18 +77,33 @@ struct CellWork {
         bool certain;
         Sign s = detail::filter(value, mag, fmax, 7, 3, certain);
         if (certain) return s;
-        return resolve(ctx, PredicateKind::ray_side, s,
-                       [&] { return exact::ray_side(pt(e.a), pt(e.b), f.ray.origin, f.ray.dir); });
+        EdgeSignCache::Entry* c = cached(e);
+        if (c && c->s0 != EdgeSignCache::kNone) return static_cast<Sign>(c->s0);
+        s = resolve(ctx, PredicateKind::ray_side, s,
+                    [&] { return exact::ray_side(pt(e.a), pt(e.b), f.ray.origin, f.ray.dir); });
+        if (c) c->s0 = static_cast<int8_t>(to_int(s));
+        return s;
+    }
+    EdgeSignCache::Entry* cached(const LocalEdge& e) {
+        return f.cache ? f.cache->entry(ids[e.a], ids[e.b]) : nullptr;
     }
     // Filtered exact: the sign of the edge for the sample point moved right by eps, then down by
     // eps^2 (the first non-zero coefficient); zero when the edge's line passes through the eye.
     Sign perturbed_sign(int e) {
-        if (sp[e] == kUnknown) sp[e] = static_cast<int8_t>(to_int(perturbed(pt(edge(e).a), pt(edge(e).b))));
+        if (sp[e] == kUnknown) {
+            EdgeSignCache::Entry* c = cached(edge(e));
+            if (c && c->sp != EdgeSignCache::kNone) {
+                sp[e] = c->sp;
+            } else {
+                sp[e] = static_cast<int8_t>(to_int(perturbed(pt(edge(e).a), pt(edge(e).b))));
+                if (c) c->sp = sp[e];
+            }
+        }
         return static_cast<Sign>(sp[e]);
     }
     Sign perturbed(const Vec3& a, const Vec3& b) {
         const Vec3& o = f.ray.origin;
-        if (f.perspective) {  // d -> d + eps r - eps^2 u
+        if (f.perspective) { // d -> d + eps r - eps^2 u
             Sign s = ray_side(a, b, o, f.right, ctx);
             return s != Sign::zero ? s : -ray_side(a, b, o, f.up, ctx);
         }
@@ -97,11 +115,11 @@ struct CellWork {
 };
 
 struct TriClass {
-    bool coplanar = false;  // the ray lies in the triangle's plane
-    bool crossed = false;   // the perturbed ray crosses the triangle
-    bool strict = true;     // ... through its interior (no edge sign was zero)
-    bool star = false;      // an edge's line passes through the eye (perspective): t = 0
-    Sign sigma = Sign::zero;  // sign(N.d): - front (entering), + back (exiting)
+    bool coplanar = false;   // the ray lies in the triangle's plane
+    bool crossed = false;    // the perturbed ray crosses the triangle
+    bool strict = true;      // ... through its interior (no edge sign was zero)
+    bool star = false;       // an edge's line passes through the eye (perspective): t = 0
+    Sign sigma = Sign::zero; // sign(N.d): - front (entering), + back (exiting)
 };
 
 inline TriClass classify(CellWork& w, const LocalTri& t) {
@@ -115,7 +133,7 @@ inline TriClass classify(CellWork& w, const LocalTri& t) {
         neg = neg || s[k] == Sign::negative;
         if (pos && neg) return r;
     }
-    if (!pos && !neg) {  // non-degenerate triangle: all three zero iff the line lies in its plane
+    if (!pos && !neg) { // non-degenerate triangle: all three zero iff the line lies in its plane
         r.coplanar = true;
         return r;
     }
@@ -125,8 +143,10 @@ inline TriClass classify(CellWork& w, const LocalTri& t) {
         r.strict = false;
         Sign p = w.perturbed_sign(t.e[k]);
         if ((t.flip >> k) & 1u) p = -p;
-        if (p == Sign::zero) r.star = true;
-        else if (p != r.sigma) return r;
+        if (p == Sign::zero)
+            r.star = true;
+        else if (p != r.sigma)
+            return r;
     }
     r.crossed = true;
     return r;
@@ -141,4 +161,4 @@ inline double eye_scalar(const RayHit& in, const RayHit& out) {
 // The general (winding-number) algorithm, cell_clip_general.cpp.
 void clip_general(CellWork& w, ClipCounters& cnt, std::vector<RawSegment>& out);
 
-}  // namespace vo::oracle_detail
+} // namespace vo::oracle_detail

@@ -1,14 +1,15 @@
 #pragma once
 // Filtered exact depth order of two plane hits on one ray (HARD-PARTS §4), internal to oracle/.
-#include <cmath>
-
 #include "predicates/predicates.h"
+
+#include <cmath>
 
 namespace vo::oracle_detail {
 
 // |x| with the abs-magnitude of a cross product: m = (|p.y q.z| + |p.z q.y|, ...).
 inline Vec3 cross_magnitude(const Vec3& p, const Vec3& q) {
-    return {std::fabs(p.y * q.z) + std::fabs(p.z * q.y), std::fabs(p.z * q.x) + std::fabs(p.x * q.z),
+    return {std::fabs(p.y * q.z) + std::fabs(p.z * q.y),
+            std::fabs(p.z * q.x) + std::fabs(p.x * q.z),
             std::fabs(p.x * q.y) + std::fabs(p.y * q.x)};
 }
 
@@ -35,8 +36,9 @@ inline Sign compare_plane_hits(const Vec3& a1, const Vec3& b1, const Vec3& c1, S
     double num1 = dot(n1, r1), num2 = dot(n2, r2), den1 = dot(n1, d), den2 = dot(n2, d);
     double value = num1 * den2 - num2 * den1;
     double mag = dot(m1, abs(r1)) * dot(m2, ad) + dot(m2, abs(r2)) * dot(m1, ad);
-    double f = std::fmax(std::fmax(std::fmax(max_abs(p1), max_abs(q1)), std::fmax(max_abs(r1), max_abs(d))),
-                         std::fmax(std::fmax(max_abs(p2), max_abs(q2)), max_abs(r2)));
+    double f = std::fmax(
+        std::fmax(std::fmax(max_abs(p1), max_abs(q1)), std::fmax(max_abs(r1), max_abs(d))),
+        std::fmax(std::fmax(max_abs(p2), max_abs(q2)), max_abs(r2)));
     bool certain;
     Sign s = detail::filter(value, mag, f, 17, 6, certain);
     if (certain) return s * sigma1 * sigma2;
@@ -45,4 +47,4 @@ inline Sign compare_plane_hits(const Vec3& a1, const Vec3& b1, const Vec3& c1, S
     });
 }
 
-}  // namespace vo::oracle_detail
+} // namespace vo::oracle_detail

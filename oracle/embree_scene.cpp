@@ -1,12 +1,11 @@
 #include "oracle/embree_scene.h"
 
-#include <embree3/rtcore.h>
-
-#include <cmath>
-#include <string>
-
 #include "core/check.h"
 #include "core/error.h"
+
+#include <cmath>
+#include <embree3/rtcore.h>
+#include <string>
 
 namespace vo {
 
@@ -53,7 +52,7 @@ void error_fn(void*, RTCError code, const char* str) {
     VO_CHECK_MSG(code == RTC_ERROR_NONE, str ? str : "Embree error");
 }
 
-}  // namespace
+} // namespace
 
 SceneFrame SceneFrame::of(const Mesh& mesh) {
     SceneFrame f;
@@ -111,7 +110,7 @@ EmbreeScene::EmbreeScene(const Mesh& mesh, const CellTable& cells, const SceneFr
         rtcAttachGeometry(scene_, g);
         rtcReleaseGeometry(g);
     }
-    rtcCommitScene(scene_);  // calls bounds_fn: `boxes` is needed only until here
+    rtcCommitScene(scene_); // calls bounds_fn: `boxes` is needed only until here
 }
 
 EmbreeScene::~EmbreeScene() {
@@ -151,4 +150,4 @@ bool EmbreeScene::candidates(const Ray& ray, std::vector<int32_t>& out) const {
     return true;
 }
 
-}  // namespace vo
+} // namespace vo

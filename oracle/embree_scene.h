@@ -8,12 +8,12 @@
 //
 // Coordinates are relative to the mesh's bounding-box centre and scaled by an exact power of two
 // so that the mesh lies in [-1/2, 1/2]^3 ("scaled units"); Embree never sees a large coordinate.
-#include <cstdint>
-#include <vector>
-
 #include "mesh/mesh.h"
 #include "oracle/cell_table.h"
 #include "view/view.h"
+
+#include <cstdint>
+#include <vector>
 
 struct RTCDeviceTy;
 struct RTCSceneTy;
@@ -23,12 +23,12 @@ namespace vo {
 // The frame of the scaled units: q = scale * (p - centre).
 struct SceneFrame {
     Vec3 centre;
-    double scale = 1;  // a power of two
+    double scale = 1; // a power of two
     static SceneFrame of(const Mesh& mesh);
 };
 
 class EmbreeScene {
-public:
+  public:
     // margin: the box enlargement in scaled units (>= kBaseMargin).
     EmbreeScene(const Mesh& mesh, const CellTable& cells, const SceneFrame& frame, double margin);
     ~EmbreeScene();
@@ -48,7 +48,7 @@ public:
     // repeats). Returns false, appending nothing, when the line provably misses the mesh box.
     bool candidates(const Ray& ray, std::vector<int32_t>& out) const;
 
-private:
+  private:
     SceneFrame frame_;
     double margin_;
     std::vector<int32_t> prim_cell_;
@@ -56,4 +56,4 @@ private:
     RTCSceneTy* scene_ = nullptr;
 };
 
-}  // namespace vo
+} // namespace vo

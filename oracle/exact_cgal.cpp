@@ -1,11 +1,10 @@
 // The one CGAL translation unit of oracle/: exact ray parameters as rationals (CGAL::Gmpq), built
 // from the double inputs without rounding. Called on rare paths only (see exact_params.h).
-#include <CGAL/Gmpq.h>
-
-#include <cmath>
-
 #include "core/check.h"
 #include "oracle/exact_params.h"
+
+#include <CGAL/Gmpq.h>
+#include <cmath>
 
 namespace vo::oracle_exact {
 
@@ -21,12 +20,18 @@ Q qd(double v) {
     VO_CHECK_MSG(std::isfinite(v), "exact oracle construction with a non-finite input");
     return Q(v);
 }
-QVec qv(const Vec3& v) { return {qd(v.x), qd(v.y), qd(v.z)}; }
-QVec sub(const QVec& a, const QVec& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+QVec qv(const Vec3& v) {
+    return {qd(v.x), qd(v.y), qd(v.z)};
+}
+QVec sub(const QVec& a, const QVec& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
 QVec crs(const QVec& a, const QVec& b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-Q dt(const QVec& a, const QVec& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Q dt(const QVec& a, const QVec& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 
 Sign sign_of_q(const Q& q) {
     int s = q.sign();
@@ -48,7 +53,7 @@ Q param(const ParamDef& p, const QVec& o, const QVec& d) {
     return dt(crs(sub(a, o), e), n) / den;
 }
 
-}  // namespace
+} // namespace
 
 Sign compare(const ParamDef& p, const ParamDef& q, const Vec3& o, const Vec3& d) {
     QVec zo = qv(o), zd = qv(d);
@@ -83,4 +88,4 @@ Overlap coplanar_overlap(const Vec3& p0, const Vec3& p1, const Vec3& p2, const V
     return r;
 }
 
-}  // namespace vo::oracle_exact
+} // namespace vo::oracle_exact

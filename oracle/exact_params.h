@@ -38,4 +38,4 @@ struct Overlap {
 Overlap coplanar_overlap(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& o,
                          const Vec3& d);
 
-}  // namespace vo::oracle_exact
+} // namespace vo::oracle_exact

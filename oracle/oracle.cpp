@@ -1,8 +1,5 @@
 #include "oracle/oracle.h"
 
-#include <algorithm>
-#include <atomic>
-
 #include "core/check.h"
 #include "core/error.h"
 #include "core/limits.h"
@@ -11,6 +8,9 @@
 #include "oracle/cell_clip.h"
 #include "oracle/cell_table.h"
 #include "oracle/embree_scene.h"
+
+#include <algorithm>
+#include <atomic>
 
 namespace vo {
 
@@ -37,6 +37,7 @@ struct Block {
 
 struct Worker {
     ExactContext ctx;
+    oracle_detail::EdgeSignCache cache;
     ClipCounters clip;
     OracleStats stats;
     std::vector<int32_t> candidates;
@@ -64,9 +65,10 @@ void order_pixel(const EndGeometry& g, const RayFrame& f, std::vector<RawSegment
     std::sort(s.begin(), s.end(), [](const RawSegment& a, const RawSegment& b) {
         return a.t_in < b.t_in || (a.t_in == b.t_in && a.cell < b.cell);
     });
-    std::vector<bool> disjoint(s.size(), true);  // disjoint[k]: segment k - 1 ends before k
+    std::vector<bool> disjoint(s.size(), true); // disjoint[k]: segment k - 1 ends before k
     bool sorted = true;
-    for (std::size_t k = 1; k < s.size() && sorted; ++k) sorted = precedes(g, s[k - 1], s[k], f, ctx);
+    for (std::size_t k = 1; k < s.size() && sorted; ++k)
+        sorted = precedes(g, s[k - 1], s[k], f, ctx);
     if (!sorted) {
         ++st.depth_fixes;
         for (std::size_t i = 1; i < s.size(); ++i)
@@ -89,8 +91,10 @@ void order_pixel(const EndGeometry& g, const RayFrame& f, std::vector<RawSegment
     }
 }
 
-void trace_pixel(const EmbreeScene& scene, const EndGeometry& g, const RayFrame& f,
-                 bool force_general, Worker& w, Block& out) {
+void trace_pixel(const EmbreeScene& scene, const EndGeometry& g, RayFrame f, bool force_general,
+                 Worker& w, Block& out) {
+    w.cache.next_ray();
+    f.cache = &w.cache;
     w.candidates.clear();
     w.raw.clear();
     if (!scene.candidates(f.ray, w.candidates)) ++w.stats.rays_culled;
@@ -141,7 +145,7 @@ PixelLists merge_blocks(int width, int height, std::vector<Block>& blocks) {
     return out;
 }
 
-}  // namespace
+} // namespace
 
 Oracle::Oracle(const Mesh& mesh, const Topology& topology, OracleOptions options)
     : mesh_(&mesh), topology_(&topology), options_(options) {
@@ -161,9 +165,10 @@ PixelLists Oracle::trace(const Camera& camera, unsigned threads) const {
     Stopwatch sw;
     threads = std::max(1u, threads);
     int width = camera.width(), height = camera.height();
-    if (static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > default_limits().max_pixels)
-        throw ResourceError("oracle: image of " + std::to_string(width) + "x" + std::to_string(height) +
-                            " pixels exceeds the pixel limit");
+    if (static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) >
+        default_limits().max_pixels)
+        throw ResourceError("oracle: image of " + std::to_string(width) + "x" +
+                            std::to_string(height) + " pixels exceeds the pixel limit");
     SceneFrame frame{frame_centre_, frame_scale_};
     const EmbreeScene* scene = scene_.get();
     std::unique_ptr<EmbreeScene> wide;
@@ -210,7 +215,8 @@ std::int64_t Oracle::validate_exact(const PixelLists& lists, const Camera& camer
             RayFrame f = frame_of(camera, i, j);
             auto ends = lists.ends_at(lists.pixel_index(i, j));
             for (std::size_t k = 0; k < ends.size(); ++k) {
-                if (geo.compare(ends[k].in, Sign::negative, ends[k].out, Sign::positive, f, ctx) != Sign::negative)
+                if (geo.compare(ends[k].in, Sign::negative, ends[k].out, Sign::positive, f, ctx) !=
+                    Sign::negative)
                     ++bad;
                 else if (k > 0 && geo.compare(ends[k - 1].out, Sign::positive, ends[k].in,
                                               Sign::negative, f, ctx) == Sign::positive)
@@ -221,9 +227,17 @@ std::int64_t Oracle::validate_exact(const PixelLists& lists, const Camera& camer
     return bad;
 }
 
-std::size_t Oracle::num_triangles() const { return cells_->tris.size(); }
-std::array<int32_t, 3> Oracle::triangle(int32_t tri) const { return cells_->vertex_ids(*mesh_, tri); }
-int32_t Oracle::triangle_cell(int32_t tri) const { return cells_->tri_cell[static_cast<std::size_t>(tri)]; }
-std::int64_t Oracle::nonconvex_cells() const { return cells_->nonconvex; }
+std::size_t Oracle::num_triangles() const {
+    return cells_->tris.size();
+}
+std::array<int32_t, 3> Oracle::triangle(int32_t tri) const {
+    return cells_->vertex_ids(*mesh_, tri);
+}
+int32_t Oracle::triangle_cell(int32_t tri) const {
+    return cells_->tri_cell[static_cast<std::size_t>(tri)];
+}
+std::int64_t Oracle::nonconvex_cells() const {
+    return cells_->nonconvex;
+}
 
-}  // namespace vo
+} // namespace vo

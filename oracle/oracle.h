@@ -11,18 +11,18 @@
 // triangle, the same call the software renderer makes. Embree (float) is used only as a
 // conservative culling structure; it decides nothing. See oracle/README.md for the design and
 // the argument why no cell can be missed or invented.
+#include "core/json.h"
+#include "mesh/mesh.h"
+#include "mesh/topology.h"
+#include "predicates/predicates.h"
+#include "view/view.h"
+
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
-
-#include "core/json.h"
-#include "mesh/mesh.h"
-#include "mesh/topology.h"
-#include "predicates/predicates.h"
-#include "view/view.h"
 
 namespace vo {
 
@@ -40,13 +40,17 @@ struct CellSegment {
 struct SegmentEnd {
     enum class Kind : uint8_t { plane, eye, edge_line };
     Kind kind;
-    int32_t tri;  // oracle triangle index (plane, edge_line)
-    int edge;     // edge_line: edge (v[edge], v[edge + 1 mod 3]) of triangle `tri`
+    int32_t tri; // oracle triangle index (plane, edge_line)
+    int edge;    // edge_line: edge (v[edge], v[edge + 1 mod 3]) of triangle `tri`
 };
 using EndCode = int32_t;
 inline constexpr EndCode kEyeEnd = -1;
-inline EndCode plane_end(int32_t tri) { return tri; }
-inline EndCode edge_line_end(int32_t tri, int edge) { return -2 - (3 * tri + edge); }
+inline EndCode plane_end(int32_t tri) {
+    return tri;
+}
+inline EndCode edge_line_end(int32_t tri, int edge) {
+    return -2 - (3 * tri + edge);
+}
 inline SegmentEnd decode_end(EndCode c) {
     if (c >= 0) return {SegmentEnd::Kind::plane, c, 0};
     if (c == kEyeEnd) return {SegmentEnd::Kind::eye, -1, 0};
@@ -60,22 +64,22 @@ struct SegmentEnds {
 struct OracleStats {
     unsigned threads = 0;
     std::uint64_t rays = 0;
-    std::uint64_t rays_culled = 0;    // line provably misses the mesh's bounding box
-    std::uint64_t candidates = 0;     // cells Embree reported (boxes the float ray met)
-    std::uint64_t dedups = 0;         // repeated reports of one cell on one ray, removed
-    std::uint64_t segments = 0;       // cell segments found
-    std::uint64_t edge_vertex = 0;    // cell tests where the ray met a triangle edge or vertex
-    std::uint64_t grazes = 0;         // cells touched but not entered (zero length), rejected
-    std::uint64_t coplanar = 0;       // cell tests where the ray lies in a face plane
-    std::uint64_t eye_clipped = 0;    // segments starting at the eye (t = 0)
-    std::uint64_t general_tests = 0;  // cell tests by the general (non-convex) algorithm
-    std::uint64_t depth_fixes = 0;    // pixels whose double sort the exact order corrected
-    std::uint64_t rounding_clamps = 0;      // approximate t raised to keep the list monotone
-    std::uint64_t overlapping_pairs = 0;    // exactly overlapping segments (invalid mesh)
-    std::uint64_t winding_inconsistent = 0;  // general algorithm: open cell surface seen
-    ExactStats exact;  // predicate adjudications (filter failures) per kind
-    double margin = 0;         // box enlargement used, in the oracle's scaled units
-    bool scene_rebuilt = false;  // the view needed a larger margin than the prebuilt scene
+    std::uint64_t rays_culled = 0;       // line provably misses the mesh's bounding box
+    std::uint64_t candidates = 0;        // cells Embree reported (boxes the float ray met)
+    std::uint64_t dedups = 0;            // repeated reports of one cell on one ray, removed
+    std::uint64_t segments = 0;          // cell segments found
+    std::uint64_t edge_vertex = 0;       // cell tests where the ray met a triangle edge or vertex
+    std::uint64_t grazes = 0;            // cells touched but not entered (zero length), rejected
+    std::uint64_t coplanar = 0;          // cell tests where the ray lies in a face plane
+    std::uint64_t eye_clipped = 0;       // segments starting at the eye (t = 0)
+    std::uint64_t general_tests = 0;     // cell tests by the general (non-convex) algorithm
+    std::uint64_t depth_fixes = 0;       // pixels whose double sort the exact order corrected
+    std::uint64_t rounding_clamps = 0;   // approximate t raised to keep the list monotone
+    std::uint64_t overlapping_pairs = 0; // exactly overlapping segments (invalid mesh)
+    std::uint64_t winding_inconsistent = 0; // general algorithm: open cell surface seen
+    ExactStats exact;                       // predicate adjudications (filter failures) per kind
+    double margin = 0;                      // box enlargement used, in the oracle's scaled units
+    bool scene_rebuilt = false; // the view needed a larger margin than the prebuilt scene
     double trace_seconds = 0;
 };
 void write_json(JsonWriter& w, const OracleStats& s);
@@ -83,9 +87,9 @@ void write_json(JsonWriter& w, const OracleStats& s);
 // Per pixel (row-major, pixel (i, j) at j * width + i) a CSR list of segments, nearest first.
 struct PixelLists {
     int width = 0, height = 0;
-    std::vector<int64_t> offsets{0};  // width * height + 1
+    std::vector<int64_t> offsets{0}; // width * height + 1
     std::vector<CellSegment> segments;
-    std::vector<SegmentEnds> ends;  // parallel to segments
+    std::vector<SegmentEnds> ends; // parallel to segments
     OracleStats stats;
 
     std::size_t pixel_index(int i, int j) const {
@@ -94,7 +98,8 @@ struct PixelLists {
     }
     std::span<const CellSegment> pixel(int i, int j) const { return at(pixel_index(i, j)); }
     std::span<const CellSegment> at(std::size_t p) const {
-        return {segments.data() + offsets[p], static_cast<std::size_t>(offsets[p + 1] - offsets[p])};
+        return {segments.data() + offsets[p],
+                static_cast<std::size_t>(offsets[p + 1] - offsets[p])};
     }
     std::span<const SegmentEnds> ends_at(std::size_t p) const {
         return {ends.data() + offsets[p], static_cast<std::size_t>(offsets[p + 1] - offsets[p])};
@@ -110,14 +115,14 @@ struct OracleOptions {
     // Run the general (winding-number) algorithm on every cell, convex ones included. For
     // tests: it must agree with the convex fast path.
     bool force_general = false;
-    int rows_per_task = 4;  // work unit of the parallel trace
+    int rows_per_task = 4; // work unit of the parallel trace
 };
 
 class EmbreeScene;
 struct CellTable;
 
 class Oracle {
-public:
+  public:
     // Builds the per-cell triangle and edge tables (exact convexity per cell) and the Embree
     // scene of conservative cell boxes. The mesh and topology must outlive the oracle.
     Oracle(const Mesh& mesh, const Topology& topology, OracleOptions options = {});
@@ -143,15 +148,15 @@ public:
     std::int64_t nonconvex_cells() const;
     double build_seconds() const { return build_seconds_; }
 
-private:
+  private:
     const Mesh* mesh_;
     const Topology* topology_;
     OracleOptions options_;
     std::unique_ptr<CellTable> cells_;
     std::unique_ptr<EmbreeScene> scene_;
-    Vec3 frame_centre_;        // scaled units: scale * (p - centre), mesh in [-1/2, 1/2]^3
-    double frame_scale_ = 1;   // a power of two
+    Vec3 frame_centre_;      // scaled units: scale * (p - centre), mesh in [-1/2, 1/2]^3
+    double frame_scale_ = 1; // a power of two
     double build_seconds_ = 0;
 };
 
-}  // namespace vo
+} // namespace vo

@@ -5,19 +5,20 @@
 // to the integrator's rounding, with the segments' approximate t and s (ray_triangle_hit), so
 // that the renderer, which composites the same values with the same integrator, differs from
 // this image only through order or coverage.
-#include <vector>
-
 #include "oracle/oracle.h"
 #include "render/integrator.h"
 #include "render/transfer_function.h"
+
+#include <vector>
 
 namespace vo {
 
 struct OracleImage {
     int width = 0, height = 0;
-    std::vector<SegmentRGBA> pixels;  // row-major, premultiplied
+    std::vector<SegmentRGBA> pixels; // row-major, premultiplied
     const SegmentRGBA& at(int i, int j) const {
-        return pixels[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)];
+        return pixels[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
+                      static_cast<std::size_t>(i)];
     }
 };
 
@@ -26,4 +27,4 @@ struct OracleImage {
 OracleImage oracle_image(const PixelLists& lists, const Camera& camera, const TransferFunction& tf,
                          const Integrator& integrator = {}, unsigned threads = 1);
 
-}  // namespace vo
+} // namespace vo

@@ -1,7 +1,7 @@
-#include <cmath>
-
 #include "core/check.h"
 #include "oracle/oracle.h"
+
+#include <cmath>
 
 namespace vo {
 
@@ -49,7 +49,8 @@ void write_json(JsonWriter& w, const OracleStats& s) {
     w.field("winding_inconsistent", s.winding_inconsistent);
     w.key("adjudications").begin_object();
     for (int k = 0; k < kPredicateKinds; ++k)
-        w.field(to_string(static_cast<PredicateKind>(k)), s.exact.uncertain[static_cast<std::size_t>(k)]);
+        w.field(to_string(static_cast<PredicateKind>(k)),
+                s.exact.uncertain[static_cast<std::size_t>(k)]);
     w.field("total", s.exact.total());
     w.end_object();
     w.field("margin", s.margin);
@@ -61,4 +62,4 @@ void write_json(JsonWriter& w, const OracleStats& s) {
     w.end_object();
 }
 
-}  // namespace vo
+} // namespace vo

@@ -1,22 +1,25 @@
 #include "oracle/verify.h"
 
-#include <string>
-
 #include "core/error.h"
+
+#include <string>
 
 namespace vo {
 
 void check_permutation(std::span<const int32_t> order, std::size_t num_cells) {
     if (order.size() != num_cells)
-        throw InputError("order", "length", "has " + std::to_string(order.size()) +
-                                                " cells, the mesh " + std::to_string(num_cells));
+        throw InputError("order", "length",
+                         "has " + std::to_string(order.size()) + " cells, the mesh " +
+                             std::to_string(num_cells));
     std::vector<bool> seen(num_cells, false);
     for (std::size_t k = 0; k < order.size(); ++k) {
         int32_t c = order[k];
         if (c < 0 || static_cast<std::size_t>(c) >= num_cells)
-            throw InputError("order", "entry " + std::to_string(k), "cell " + std::to_string(c) + " out of range");
+            throw InputError("order", "entry " + std::to_string(k),
+                             "cell " + std::to_string(c) + " out of range");
         if (seen[static_cast<std::size_t>(c)])
-            throw InputError("order", "entry " + std::to_string(k), "cell " + std::to_string(c) + " repeated");
+            throw InputError("order", "entry " + std::to_string(k),
+                             "cell " + std::to_string(c) + " repeated");
         seen[static_cast<std::size_t>(c)] = true;
     }
 }
@@ -25,7 +28,8 @@ OrderCheck check_order(const PixelLists& lists, std::span<const int32_t> order,
                        std::size_t num_cells, std::size_t max_examples) {
     check_permutation(order, num_cells);
     std::vector<int32_t> pos(num_cells);
-    for (std::size_t k = 0; k < order.size(); ++k) pos[static_cast<std::size_t>(order[k])] = static_cast<int32_t>(k);
+    for (std::size_t k = 0; k < order.size(); ++k)
+        pos[static_cast<std::size_t>(order[k])] = static_cast<int32_t>(k);
     OrderCheck r;
     for (int j = 0; j < lists.height; ++j) {
         for (int i = 0; i < lists.width; ++i) {
@@ -35,7 +39,8 @@ OrderCheck check_order(const PixelLists& lists, std::span<const int32_t> order,
             bool bad = false;
             for (std::size_t k = 1; k < segs.size(); ++k) {
                 int32_t nearer = segs[k - 1].cell, farther = segs[k].cell;
-                if (nearer == farther || pos[static_cast<std::size_t>(nearer)] > pos[static_cast<std::size_t>(farther)])
+                if (nearer == farther ||
+                    pos[static_cast<std::size_t>(nearer)] > pos[static_cast<std::size_t>(farther)])
                     continue;
                 ++r.violating_pairs;
                 bad = true;
@@ -65,4 +70,4 @@ void write_json(JsonWriter& w, const OrderCheck& c) {
     w.end_object();
 }
 
-}  // namespace vo
+} // namespace vo

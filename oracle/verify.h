@@ -2,26 +2,26 @@
 // The verify side of the oracle: checks a visibility order against the exact pixel lists.
 // An order (SPEC §2) is a permutation of all cells, back to front; it violates a pixel when a
 // cell met nearer along the pixel's ray comes before a farther one. Exact, given exact lists.
+#include "oracle/oracle.h"
+
 #include <cstdint>
 #include <span>
 #include <vector>
 
-#include "oracle/oracle.h"
-
 namespace vo {
 
 struct OrderViolation {
-    int i, j;                 // the pixel
-    int32_t near_cell;        // met nearer along the ray, yet placed before ...
-    int32_t far_cell;         // ... this cell, met farther (back to front needs it first)
+    int i, j;          // the pixel
+    int32_t near_cell; // met nearer along the ray, yet placed before ...
+    int32_t far_cell;  // ... this cell, met farther (back to front needs it first)
 };
 
 struct OrderCheck {
-    int64_t pixels = 0;            // pixels checked
-    int64_t covered_pixels = 0;    // pixels whose ray meets at least one cell
-    int64_t violating_pixels = 0;  // pixels with at least one violation
-    int64_t violating_pairs = 0;   // consecutive (near, far) segment pairs out of order
-    std::vector<OrderViolation> first;  // the first few, in pixel order
+    int64_t pixels = 0;                // pixels checked
+    int64_t covered_pixels = 0;        // pixels whose ray meets at least one cell
+    int64_t violating_pixels = 0;      // pixels with at least one violation
+    int64_t violating_pairs = 0;       // consecutive (near, far) segment pairs out of order
+    std::vector<OrderViolation> first; // the first few, in pixel order
     bool ok() const { return violating_pixels == 0; }
 };
 
@@ -36,4 +36,4 @@ OrderCheck check_order(const PixelLists& lists, std::span<const int32_t> order,
 
 void write_json(JsonWriter& w, const OrderCheck& c);
 
-}  // namespace vo
+} // namespace vo

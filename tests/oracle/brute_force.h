@@ -11,30 +11,41 @@
 // exact point-in-cell test (all strict plane sides for a convex cell; not on the surface and
 // winding number 1 by an exact ray cast otherwise). Perspective rays keep t > 0. Consecutive
 // inside gaps are one segment, as in the oracle.
-#include <gmpxx.h>
-
-#include <algorithm>
-#include <array>
-#include <vector>
-
 #include "core/check.h"
 #include "mesh/topology.h"
 #include "view/view.h"
+
+#include <algorithm>
+#include <array>
+#include <gmpxx.h>
+#include <vector>
 
 namespace vo::testing {
 
 struct QV {
     mpq_class x, y, z;
 };
-inline QV qv(const Vec3& v) { return {mpq_class(v.x), mpq_class(v.y), mpq_class(v.z)}; }
-inline QV operator-(const QV& a, const QV& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline QV operator+(const QV& a, const QV& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline QV operator*(const mpq_class& s, const QV& a) { return {s * a.x, s * a.y, s * a.z}; }
-inline mpq_class dot(const QV& a, const QV& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline QV qv(const Vec3& v) {
+    return {mpq_class(v.x), mpq_class(v.y), mpq_class(v.z)};
+}
+inline QV operator-(const QV& a, const QV& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+inline QV operator+(const QV& a, const QV& b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+inline QV operator*(const mpq_class& s, const QV& a) {
+    return {s * a.x, s * a.y, s * a.z};
+}
+inline mpq_class dot(const QV& a, const QV& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 inline QV cross(const QV& a, const QV& b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline bool is_zero(const QV& v) { return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) == 0; }
+inline bool is_zero(const QV& v) {
+    return sgn(v.x) == 0 && sgn(v.y) == 0 && sgn(v.z) == 0;
+}
 
 struct BruteSegment {
     int32_t cell;
@@ -42,7 +53,7 @@ struct BruteSegment {
 };
 
 class BruteForce {
-public:
+  public:
     BruteForce(const Mesh& mesh, const Topology& topo) {
         std::vector<std::array<int32_t, 3>> tris;
         for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
@@ -50,12 +61,15 @@ public:
             cell.id = static_cast<int32_t>(c);
             topo.cell_triangles(c, tris);
             for (const auto& t : tris) {
-                Tri q{qv(mesh.points[static_cast<std::size_t>(t[0])]), qv(mesh.points[static_cast<std::size_t>(t[1])]),
-                      qv(mesh.points[static_cast<std::size_t>(t[2])]), {}};
+                Tri q{qv(mesh.points[static_cast<std::size_t>(t[0])]),
+                      qv(mesh.points[static_cast<std::size_t>(t[1])]),
+                      qv(mesh.points[static_cast<std::size_t>(t[2])]),
+                      {}};
                 q.n = cross(q.b - q.a, q.c - q.a);
                 if (!is_zero(q.n)) cell.tris.push_back(q);
             }
-            for (int32_t v : mesh.cell(c)) cell.verts.push_back(qv(mesh.points[static_cast<std::size_t>(v)]));
+            for (int32_t v : mesh.cell(c))
+                cell.verts.push_back(qv(mesh.points[static_cast<std::size_t>(v)]));
             cell.convex = is_convex(cell);
             if (!cell.tris.empty()) cells_.push_back(std::move(cell));
         }
@@ -67,11 +81,12 @@ public:
         QV o = qv(r.origin), d = qv(r.dir);
         std::vector<BruteSegment> out;
         for (const Cell& c : cells_) cell_segments(c, o, d, cam.perspective(), out);
-        std::sort(out.begin(), out.end(), [](const BruteSegment& a, const BruteSegment& b) { return a.t_in < b.t_in; });
+        std::sort(out.begin(), out.end(),
+                  [](const BruteSegment& a, const BruteSegment& b) { return a.t_in < b.t_in; });
         return out;
     }
 
-private:
+  private:
     struct Tri {
         QV a, b, c, n;
     };
@@ -97,7 +112,7 @@ private:
                 b.push_back(dot(t.n, t.a - o) / den);
                 continue;
             }
-            if (sgn(dot(t.n, o - t.a)) != 0) continue;  // parallel, not in the plane
+            if (sgn(dot(t.n, o - t.a)) != 0) continue; // parallel, not in the plane
             const QV* p[3] = {&t.a, &t.b, &t.c};
             for (int k = 0; k < 3; ++k) {
                 QV e = *p[(k + 1) % 3] - *p[k];
@@ -109,15 +124,17 @@ private:
 
     static bool on_triangle(const Tri& t, const QV& x) {
         if (sgn(dot(t.n, x - t.a)) != 0) return false;
-        return sgn(dot(cross(t.b - t.a, x - t.a), t.n)) >= 0 && sgn(dot(cross(t.c - t.b, x - t.b), t.n)) >= 0 &&
+        return sgn(dot(cross(t.b - t.a, x - t.a), t.n)) >= 0 &&
+               sgn(dot(cross(t.c - t.b, x - t.b), t.n)) >= 0 &&
                sgn(dot(cross(t.a - t.c, x - t.c), t.n)) >= 0;
     }
 
     // Winding number of the cell surface around x (not on it) by a ray cast in a direction that
     // meets no edge, vertex or plane degenerately (several are tried).
     static int winding(const Cell& c, const QV& x) {
-        static const Vec3 dirs[] = {{0.6123, 0.3141, 0.7071}, {-0.2718, 0.8660, 0.1414}, {0.1732, -0.5772, 0.9},
-                                    {-0.7, -0.2, 0.3}, {0.05, 0.95, -0.33}, {0.41, -0.83, -0.27}};
+        static const Vec3 dirs[] = {{0.6123, 0.3141, 0.7071}, {-0.2718, 0.8660, 0.1414},
+                                    {0.1732, -0.5772, 0.9},   {-0.7, -0.2, 0.3},
+                                    {0.05, 0.95, -0.33},      {0.41, -0.83, -0.27}};
         for (const Vec3& dv : dirs) {
             QV w = qv(dv);
             int sum = 0;
@@ -131,10 +148,13 @@ private:
                 mpq_class s = dot(t.n, t.a - x) / den;
                 if (sgn(s) <= 0) continue;
                 QV y = x + s * w;
-                int e0 = sgn(dot(cross(t.b - t.a, y - t.a), t.n)), e1 = sgn(dot(cross(t.c - t.b, y - t.b), t.n)),
+                int e0 = sgn(dot(cross(t.b - t.a, y - t.a), t.n)),
+                    e1 = sgn(dot(cross(t.c - t.b, y - t.b), t.n)),
                     e2 = sgn(dot(cross(t.a - t.c, y - t.c), t.n));
-                if (e0 > 0 && e1 > 0 && e2 > 0) sum += sgn(den);
-                else if (e0 >= 0 && e1 >= 0 && e2 >= 0) degenerate = true;
+                if (e0 > 0 && e1 > 0 && e2 > 0)
+                    sum += sgn(den);
+                else if (e0 >= 0 && e1 >= 0 && e2 >= 0)
+                    degenerate = true;
             }
             if (!degenerate) return sum;
         }
@@ -159,7 +179,9 @@ private:
         breakpoints(c, o, d, b);
         if (perspective) {
             b.push_back(mpq_class(0));
-            b.erase(std::remove_if(b.begin(), b.end(), [](const mpq_class& t) { return sgn(t) < 0; }), b.end());
+            b.erase(
+                std::remove_if(b.begin(), b.end(), [](const mpq_class& t) { return sgn(t) < 0; }),
+                b.end());
         }
         std::sort(b.begin(), b.end());
         b.erase(std::unique(b.begin(), b.end()), b.end());
@@ -174,4 +196,4 @@ private:
     }
 };
 
-}  // namespace vo::testing
+} // namespace vo::testing

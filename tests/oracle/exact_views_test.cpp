@@ -2,9 +2,9 @@
 // or start on a face, an edge or a vertex; meshes far from the origin and at extreme scales.
 // In every case the oracle must agree exactly with the brute force, and the exact adjudications
 // must have run.
-#include <gtest/gtest.h>
-
 #include "fixtures.h"
+
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::testing;
@@ -29,7 +29,9 @@ Outcome run(const Mesh& m, const View& v, OracleOptions opt = {}) {
     return r;
 }
 
-std::uint64_t adjudications(const PixelLists& l, PredicateKind k) { return l.stats.exact[k]; }
+std::uint64_t adjudications(const PixelLists& l, PredicateKind k) {
+    return l.stats.exact[k];
+}
 
 std::vector<int32_t> cells_of(std::span<const CellSegment> s) {
     std::vector<int32_t> c;
@@ -37,7 +39,7 @@ std::vector<int32_t> cells_of(std::span<const CellSegment> s) {
     return c;
 }
 
-}  // namespace
+} // namespace
 
 // Rays along -z through integer (x, y): every ray runs along vertical grid edges, i.e. in face
 // planes of the tets around it, and so meets no cell's interior.
@@ -46,7 +48,7 @@ TEST(ExactViews, OrthoAlongGridEdgesCoversNothing) {
     View v = ortho_view({1.5, 1.5, 10}, {1.5, 1.5, 0}, 8, 8, 8, {0, 1, 0});
     Camera cam(v);
     Ray r = cam.pixel_ray(3, 3);
-    EXPECT_EQ(r.origin.x, 1.0);  // the construction: pixel centres at integer (x, y)
+    EXPECT_EQ(r.origin.x, 1.0); // the construction: pixel centres at integer (x, y)
     EXPECT_EQ(r.origin.y, 2.0);
     Outcome res = run(m, v);
     EXPECT_TRUE(res.lists.segments.empty());
@@ -80,7 +82,7 @@ TEST(ExactViews, DiagonalRayThroughTwoVerticesAndAFaceCentroid) {
         Ray r = cam.pixel_ray(4, 4);
         EXPECT_TRUE(r.dir.x == r.dir.y && r.dir.y == r.dir.z);
         Outcome res = run(m, v);
-        EXPECT_EQ(cells_of(res.lists.pixel(4, 4)), (std::vector<int32_t>{4, 0}));  // near to far
+        EXPECT_EQ(cells_of(res.lists.pixel(4, 4)), (std::vector<int32_t>{4, 0})); // near to far
         EXPECT_GT(res.lists.stats.edge_vertex, 0u);
         EXPECT_GT(adjudications(res.lists, PredicateKind::ray_side), 0u);
     }
@@ -110,12 +112,13 @@ TEST(ExactViews, RayThroughAnInteriorEdgeMidpoint) {
 // cell before it and one after.
 TEST(ExactViews, RayThroughAVertexSharedByFortyEightTets) {
     for (bool persp : {true, false}) {
-        View v = persp ? perspective_view({0, 0, 0}, {1, 2, 4}, 9, 9, 30) : ortho_view({0, 0, 0}, {1, 2, 4}, 9, 9, 2);
+        View v = persp ? perspective_view({0, 0, 0}, {1, 2, 4}, 9, 9, 30)
+                       : ortho_view({0, 0, 0}, {1, 2, 4}, 9, 9, 2);
         Camera cam(v);
         Vec3 centre = 8.0 * cam.forward();
         Mesh m = tet_grid(2, 2, 2, 0.2, 5);
         for (Vec3& p : m.points) p = p - Vec3{1, 1, 1} + centre;
-        m.points[13] = centre;  // the middle vertex (1, 1, 1), exactly on the centre ray
+        m.points[13] = centre; // the middle vertex (1, 1, 1), exactly on the centre ray
         Ray r = cam.pixel_ray(4, 4);
         EXPECT_EQ(r.dir, cam.forward());
         Outcome res = run(m, v);
@@ -155,7 +158,8 @@ TEST(ExactViews, FarFromTheOriginAndExtremeScales) {
         Vec3 offset;
         double scale;
     };
-    const Tf tfs[] = {{{1e6, -1e6, 1e6}, 1}, {{0, 0, 0}, 1e-8}, {{0, 0, 0}, 1e8}, {{1e6, 1e6, 1e6}, 1e-3}};
+    const Tf tfs[] = {
+        {{1e6, -1e6, 1e6}, 1}, {{0, 0, 0}, 1e-8}, {{0, 0, 0}, 1e8}, {{1e6, 1e6, 1e6}, 1e-3}};
     for (const Tf& tf : tfs) {
         Mesh base = tet_grid(2, 2, 1, 0.2, 9);
         Mesh m = transformed(base, tf.offset, tf.scale);
@@ -165,7 +169,8 @@ TEST(ExactViews, FarFromTheOriginAndExtremeScales) {
             EXPECT_GT(r.agreement.pixels, 0);
         }
         // The integer grid seen along -z with centres on grid lines, far away / rescaled.
-        View v = transformed(ortho_view({0.75, 1.0, 10}, {0.75, 1.0, 0}, 8, 8, 4, {0, 1, 0}), tf.offset, tf.scale);
+        View v = transformed(ortho_view({0.75, 1.0, 10}, {0.75, 1.0, 0}, 8, 8, 4, {0, 1, 0}),
+                             tf.offset, tf.scale);
         run(transformed(tet_grid(2, 2, 1), tf.offset, tf.scale), v);
     }
 }
@@ -215,9 +220,13 @@ TEST(ExactViews, TopLeftRuleChoosesTheTriangleOfTheDisplacedSample) {
     Vec3 mid{1.5, 1, 1};
     for (bool persp : {true, false}) {
         Vec3 eye = mid - 4.0 * Vec3{1, 1, -1};
-        cases.push_back({tet_grid(3, 2, 2), persp ? perspective_view(eye, mid, 7, 7, 50) : ortho_view(eye, mid, 7, 7, 3), 3, 3});
-        cases.push_back({cube_five_tets(), persp ? perspective_view({3, 3, 3}, {0, 0, 0}, 9, 9, 40)
-                                                 : ortho_view({3, 3, 3}, {0, 0, 0}, 9, 9, 2.5), 4, 4});
+        cases.push_back(
+            {tet_grid(3, 2, 2),
+             persp ? perspective_view(eye, mid, 7, 7, 50) : ortho_view(eye, mid, 7, 7, 3), 3, 3});
+        cases.push_back({cube_five_tets(),
+                         persp ? perspective_view({3, 3, 3}, {0, 0, 0}, 9, 9, 40)
+                               : ortho_view({3, 3, 3}, {0, 0, 0}, 9, 9, 2.5),
+                         4, 4});
     }
     int checked = 0, through_edges = 0;
     for (const Case& c : cases) {
@@ -229,8 +238,10 @@ TEST(ExactViews, TopLeftRuleChoosesTheTriangleOfTheDisplacedSample) {
         const double eta = 1e-6;
         Ray moved = r;
         Vec3 delta = eta * cam.right() - (eta * eta) * cam.up();
-        if (cam.perspective()) moved.dir = r.dir + delta;
-        else moved.origin = r.origin + delta;
+        if (cam.perspective())
+            moved.dir = r.dir + delta;
+        else
+            moved.origin = r.origin + delta;
         for (const SegmentEnds& e : lists.ends_at(lists.pixel_index(c.i, c.j))) {
             for (EndCode code : {e.in, e.out}) {
                 if (code < 0) continue;
@@ -239,12 +250,14 @@ TEST(ExactViews, TopLeftRuleChoosesTheTriangleOfTheDisplacedSample) {
                 ExactContext ctx;
                 Sign s[3], m[3];
                 for (int k = 0; k < 3; ++k) {
-                    const Vec3 &a = P[static_cast<std::size_t>(ids[static_cast<std::size_t>(k)])],
-                               &b = P[static_cast<std::size_t>(ids[static_cast<std::size_t>((k + 1) % 3)])];
+                    const Vec3 &
+                        a = P[static_cast<std::size_t>(ids[static_cast<std::size_t>(k)])],
+                       &b = P[static_cast<std::size_t>(ids[static_cast<std::size_t>((k + 1) % 3)])];
                     s[k] = ray_side(a, b, r.origin, r.dir, ctx);
                     m[k] = ray_side(a, b, moved.origin, moved.dir, ctx);
                 }
-                through_edges += (s[0] == Sign::zero || s[1] == Sign::zero || s[2] == Sign::zero) ? 1 : 0;
+                through_edges +=
+                    (s[0] == Sign::zero || s[1] == Sign::zero || s[2] == Sign::zero) ? 1 : 0;
                 EXPECT_TRUE(m[0] != Sign::zero && m[0] == m[1] && m[1] == m[2]);
                 ++checked;
             }

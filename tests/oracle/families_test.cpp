@@ -1,9 +1,9 @@
 // The oracle against the brute force on small meshes of the fuzzer's families (hexahedra,
 // wedges, rotated and jittered slabs with warped faces, interlocking sticks).
-#include <gtest/gtest.h>
-
 #include "families/registry.h"
 #include "fixtures.h"
+
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::testing;
@@ -29,21 +29,31 @@ int64_t agree_on(const Mesh& m, uint64_t seed, int views, int size) {
     return oracle.nonconvex_cells();
 }
 
-}  // namespace
+} // namespace
 
 TEST(Families, SlabsJitteredAndRotated) {
-    Mesh m = families::generate("slabs", {{"nx", "2"}, {"ny", "2"}, {"nz", "4"}, {"gaps", "1"}, {"jitter", "0.08"},
-                                          {"rx", "17"}, {"ry", "-31"}, {"rz", "5"}}, 3);
-    agree_on(m, 1, 3, 8);  // warped faces (still convex cells: Topology and the oracle agree)
+    Mesh m = families::generate("slabs",
+                                {{"nx", "2"},
+                                 {"ny", "2"},
+                                 {"nz", "4"},
+                                 {"gaps", "1"},
+                                 {"jitter", "0.08"},
+                                 {"rx", "17"},
+                                 {"ry", "-31"},
+                                 {"rz", "5"}},
+                                3);
+    agree_on(m, 1, 3, 8); // warped faces (still convex cells: Topology and the oracle agree)
 }
 
 TEST(Families, SlabsAxisAlignedWithTouchingGaps) {
-    Mesh m = families::generate("slabs", {{"nx", "2"}, {"ny", "2"}, {"nz", "4"}, {"gaps", "1"}, {"gap-width", "0"}}, 1);
+    Mesh m = families::generate(
+        "slabs", {{"nx", "2"}, {"ny", "2"}, {"nz", "4"}, {"gaps", "1"}, {"gap-width", "0"}}, 1);
     agree_on(m, 2, 3, 10);
 }
 
 TEST(Families, SpheresOfWedgesAndHexahedra) {
-    Mesh m = families::generate("spheres", {{"count", "1"}, {"longitudes", "4"}, {"latitudes", "3"}, {"layers", "1"}}, 4);
+    Mesh m = families::generate(
+        "spheres", {{"count", "1"}, {"longitudes", "4"}, {"latitudes", "3"}, {"layers", "1"}}, 4);
     agree_on(m, 3, 3, 9);
 }
 

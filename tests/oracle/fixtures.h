@@ -1,16 +1,15 @@
 #pragma once
 // Small literal meshes and views for the oracle tests (the families of fuzz/ are not used here
 // so that these tests stand alone), and the agreement check against the brute force.
-#include <gtest/gtest.h>
+#include "brute_force.h"
+#include "oracle/oracle.h"
 
 #include <cmath>
+#include <gtest/gtest.h>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include "brute_force.h"
-#include "oracle/oracle.h"
 
 namespace vo::testing {
 
@@ -31,7 +30,8 @@ inline Mesh two_tets_sharing_face() {
 }
 
 inline Mesh two_disjoint_tets() {
-    Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {2, 0, 0}, {3, 0, 0}, {2, 1, 0}, {2, 0, 1}});
+    Mesh m = mesh_of(
+        {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {2, 0, 0}, {3, 0, 0}, {2, 1, 0}, {2, 0, 1}});
     m.add_cell(CellType::tetra, {0, 1, 2, 3});
     m.add_cell(CellType::tetra, {4, 5, 6, 7});
     return m;
@@ -39,14 +39,16 @@ inline Mesh two_disjoint_tets() {
 
 inline std::vector<Vec3> unit_cube_points() {
     std::vector<Vec3> p;
-    for (int b = 0; b < 8; ++b) p.push_back({double(b & 1), double((b >> 1) & 1), double((b >> 2) & 1)});
+    for (int b = 0; b < 8; ++b)
+        p.push_back({double(b & 1), double((b >> 1) & 1), double((b >> 2) & 1)});
     return p;
 }
 
 // Corner index b = x + 2y + 4z. Five tets: four corner tets at the even vertices, one central.
 inline Mesh cube_five_tets() {
     Mesh m = mesh_of(unit_cube_points());
-    for (auto t : std::vector<std::array<int32_t, 4>>{{0, 1, 2, 4}, {3, 1, 2, 7}, {5, 1, 4, 7}, {6, 2, 4, 7}, {1, 2, 4, 7}})
+    for (auto t : std::vector<std::array<int32_t, 4>>{
+             {0, 1, 2, 4}, {3, 1, 2, 7}, {5, 1, 4, 7}, {6, 2, 4, 7}, {1, 2, 4, 7}})
         m.add_cell(CellType::tetra, {t[0], t[1], t[2], t[3]});
     return m;
 }
@@ -83,12 +85,15 @@ inline Mesh tet_grid(int nx, int ny, int nz, double jitter = 0, uint64_t seed = 
                 pts.push_back(p);
             }
     Mesh m = mesh_of(pts);
-    auto id = [&](int x, int y, int z) { return static_cast<int32_t>(x + (nx + 1) * (y + (ny + 1) * z)); };
+    auto id = [&](int x, int y, int z) {
+        return static_cast<int32_t>(x + (nx + 1) * (y + (ny + 1) * z));
+    };
     for (int z = 0; z < nz; ++z)
         for (int y = 0; y < ny; ++y)
             for (int x = 0; x < nx; ++x) {
                 int32_t ids[8];
-                for (int b = 0; b < 8; ++b) ids[b] = id(x + (b & 1), y + ((b >> 1) & 1), z + ((b >> 2) & 1));
+                for (int b = 0; b < 8; ++b)
+                    ids[b] = id(x + (b & 1), y + ((b >> 1) & 1), z + ((b >> 2) & 1));
                 add_kuhn_cube(m, ids);
             }
     return m;
@@ -106,7 +111,8 @@ inline View transformed(View v, Vec3 offset, double scale) {
     return v;
 }
 
-inline View perspective_view(Vec3 eye, Vec3 target, int w, int h, double fovy = 40, Vec3 up = {0, 0, 1}) {
+inline View perspective_view(Vec3 eye, Vec3 target, int w, int h, double fovy = 40,
+                             Vec3 up = {0, 0, 1}) {
     View v;
     v.width = w, v.height = h, v.eye = eye, v.target = target, v.up = up;
     v.projection = Projection::perspective;
@@ -129,7 +135,8 @@ inline View random_view(const Bounds3& box, std::mt19937_64& rng, int w, int h) 
     Vec3 jitter{(u(rng) - 0.5) * e.x * 0.3, (u(rng) - 0.5) * e.y * 0.3, (u(rng) - 0.5) * e.z * 0.3};
     Vec3 up = std::fabs(dir.z) > 0.9 ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
     int kind = static_cast<int>(u(rng) * 3);
-    if (kind == 0) return perspective_view(c + 3.5 * r * dir, c + jitter, w, h, 30 + 30 * u(rng), up);
+    if (kind == 0)
+        return perspective_view(c + 3.5 * r * dir, c + jitter, w, h, 30 + 30 * u(rng), up);
     if (kind == 1) {
         Vec3 inside{box.lo.x + u(rng) * e.x, box.lo.y + u(rng) * e.y, box.lo.z + u(rng) * e.z};
         return perspective_view(inside, inside + dir, w, h, 60 + 40 * u(rng), up);
@@ -143,7 +150,8 @@ inline mpq_class exact_end(const Oracle& o, EndCode code, const QV& org, const Q
     if (e.kind == SegmentEnd::Kind::eye) return 0;
     auto ids = o.triangle(e.tri);
     QV p[3];
-    for (int k = 0; k < 3; ++k) p[k] = qv(o.mesh().points[static_cast<std::size_t>(ids[static_cast<std::size_t>(k)])]);
+    for (int k = 0; k < 3; ++k)
+        p[k] = qv(o.mesh().points[static_cast<std::size_t>(ids[static_cast<std::size_t>(k)])]);
     QV n = cross(p[1] - p[0], p[2] - p[0]);
     if (e.kind == SegmentEnd::Kind::plane) return dot(n, p[0] - org) / dot(n, dir);
     const QV &a = p[e.edge], &b = p[(e.edge + 1) % 3];
@@ -169,7 +177,8 @@ inline Agreement compare_with_brute(const Oracle& o, const PixelLists& lists, co
             QV org = qv(r.origin), dir = qv(r.dir);
             bool ok = want.size() == got.size();
             for (std::size_t k = 0; ok && k < got.size(); ++k) {
-                ok = got[k].cell == want[k].cell && exact_end(o, ends[k].in, org, dir) == want[k].t_in &&
+                ok = got[k].cell == want[k].cell &&
+                     exact_end(o, ends[k].in, org, dir) == want[k].t_in &&
                      exact_end(o, ends[k].out, org, dir) == want[k].t_out;
                 SegmentEnd ein = decode_end(ends[k].in), eout = decode_end(ends[k].out);
                 if (ein.tri >= 0) ok = ok && o.triangle_cell(ein.tri) == got[k].cell;
@@ -180,13 +189,15 @@ inline Agreement compare_with_brute(const Oracle& o, const PixelLists& lists, co
             if (a.mismatches++ == 0) {
                 std::ostringstream s;
                 s << "pixel (" << i << ", " << j << "): oracle";
-                for (const auto& g : got) s << " " << g.cell << "[" << g.t_in << "," << g.t_out << "]";
+                for (const auto& g : got)
+                    s << " " << g.cell << "[" << g.t_in << "," << g.t_out << "]";
                 s << " brute";
-                for (const auto& w : want) s << " " << w.cell << "[" << w.t_in.get_d() << "," << w.t_out.get_d() << "]";
+                for (const auto& w : want)
+                    s << " " << w.cell << "[" << w.t_in.get_d() << "," << w.t_out.get_d() << "]";
                 a.first = s.str();
             }
         }
     return a;
 }
 
-}  // namespace vo::testing
+} // namespace vo::testing

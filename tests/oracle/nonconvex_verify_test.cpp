@@ -1,9 +1,9 @@
 // Non-convex cells (several segments per cell), PixelLists invariants, and the order checks.
-#include <gtest/gtest.h>
-
 #include "core/error.h"
 #include "fixtures.h"
 #include "oracle/verify.h"
+
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::testing;
@@ -13,7 +13,8 @@ namespace {
 // A unit cube hexahedron (VTK vertex order) with vertex 6 = (1, 1, 1) pushed in along the
 // diagonal to (d, d, d): the top face folds inward along its diagonal 4-6.
 Mesh dented_hex(double d) {
-    Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {d, d, d}, {0, 1, 1}});
+    Mesh m = mesh_of(
+        {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {d, d, d}, {0, 1, 1}});
     m.add_cell(CellType::hexahedron, {0, 1, 2, 3, 4, 5, 6, 7});
     return m;
 }
@@ -25,7 +26,7 @@ bool same_cell_twice(std::span<const CellSegment> s) {
     return false;
 }
 
-}  // namespace
+} // namespace
 
 TEST(NonConvex, DentedHexIsMetTwiceAcrossTheFold) {
     Mesh m = dented_hex(0.7);
@@ -42,7 +43,8 @@ TEST(NonConvex, DentedHexIsMetTwiceAcrossTheFold) {
     Agreement a = compare_with_brute(oracle, lists, bf, cam);
     EXPECT_EQ(a.mismatches, 0) << a.first;
     int twice = 0;
-    for (std::size_t p = 0; p + 1 < lists.offsets.size(); ++p) twice += same_cell_twice(lists.at(p)) ? 1 : 0;
+    for (std::size_t p = 0; p + 1 < lists.offsets.size(); ++p)
+        twice += same_cell_twice(lists.at(p)) ? 1 : 0;
     EXPECT_GT(twice, 0);
     EXPECT_GT(lists.stats.general_tests, 0u);
 }
@@ -70,7 +72,8 @@ TEST(NonConvex, DentedHexesAgreeWithBruteForceFromRandomViews) {
 TEST(NonConvex, RayInAFacePlaneOfANonConvexCell) {
     Mesh m = dented_hex(0.7);
     // Rays along -x in the bottom plane z = 0 (a face of the cell) and in y = 0 (another).
-    for (const View& v : {ortho_view({3, 0.5, 0}, {0, 0.5, 0}, 9, 9, 1.5), ortho_view({3, 0, 0.5}, {0, 0, 0.5}, 9, 9, 1.5),
+    for (const View& v : {ortho_view({3, 0.5, 0}, {0, 0.5, 0}, 9, 9, 1.5),
+                          ortho_view({3, 0, 0.5}, {0, 0, 0.5}, 9, 9, 1.5),
                           perspective_view({0.5, 0, 3}, {0.5, 0, 0.5}, 9, 9, 40, {0, 1, 0})}) {
         Topology topo(m);
         Oracle oracle(m, topo);
@@ -87,7 +90,14 @@ TEST(NonConvex, RayInAFacePlaneOfANonConvexCell) {
 // vertex 5 rises above it. Rays in z = 1 run along that triangle (boundary), then through the
 // interior under triangle (4 5 6): the segment starts on the line of edge 4-6.
 TEST(NonConvex, RayAlongAFaceThenThroughTheInterior) {
-    Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1.5}, {0.7, 0.7, 1}, {0, 1, 1}});
+    Mesh m = mesh_of({{0, 0, 0},
+                      {1, 0, 0},
+                      {1, 1, 0},
+                      {0, 1, 0},
+                      {0, 0, 1},
+                      {1, 0, 1.5},
+                      {0.7, 0.7, 1},
+                      {0, 1, 1}});
     m.add_cell(CellType::hexahedron, {0, 1, 2, 3, 4, 5, 6, 7});
     Topology topo(m);
     Oracle oracle(m, topo);
@@ -104,14 +114,15 @@ TEST(NonConvex, RayAlongAFaceThenThroughTheInterior) {
     EXPECT_GT(edge_line_ends, 0);
     auto centre = lists.pixel(4, 4);
     ASSERT_EQ(centre.size(), 1u);
-    EXPECT_NEAR(centre[0].t_in, 3.3, 1e-12);  // x = 0.3 on edge 4-6, from the eye at x = -3
+    EXPECT_NEAR(centre[0].t_in, 3.3, 1e-12); // x = 0.3 on edge 4-6, from the eye at x = -3
 }
 
 TEST(PixelLists, ValidateAcceptsTracedListsAndCountsMatch) {
     Mesh m = tet_grid(2, 1, 1, 0.2, 3);
     Topology topo(m);
     Oracle oracle(m, topo);
-    PixelLists lists = oracle.trace(Camera(perspective_view({4, -3, 3}, {1, 0.5, 0.5}, 16, 12, 30)), 2);
+    PixelLists lists =
+        oracle.trace(Camera(perspective_view({4, -3, 3}, {1, 0.5, 0.5}, 16, 12, 30)), 2);
     lists.validate(static_cast<int64_t>(m.num_cells()));
     EXPECT_EQ(lists.stats.rays, 16u * 12u);
     EXPECT_EQ(lists.stats.segments, lists.segments.size());
@@ -142,8 +153,9 @@ TEST(Verify, CorrectOrderHasNoViolationsReversedOrderHasSome) {
     Mesh m = two_tets_sharing_face();
     Topology topo(m);
     Oracle oracle(m, topo);
-    PixelLists lists = oracle.trace(Camera(ortho_view({0.25, 0.25, 5}, {0.25, 0.25, 0}, 9, 9, 1.2, {0, 1, 0})), 2);
-    std::vector<int32_t> back_to_front{1, 0};  // cell 1 lies below: farther from the eye above
+    PixelLists lists =
+        oracle.trace(Camera(ortho_view({0.25, 0.25, 5}, {0.25, 0.25, 0}, 9, 9, 1.2, {0, 1, 0})), 2);
+    std::vector<int32_t> back_to_front{1, 0}; // cell 1 lies below: farther from the eye above
     OrderCheck good = check_order(lists, back_to_front, 2);
     EXPECT_TRUE(good.ok());
     EXPECT_GT(good.covered_pixels, 0);

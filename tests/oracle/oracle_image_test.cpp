@@ -1,10 +1,10 @@
 // The oracle image: exact lists composited with the shared integrator. Built once
 // lib/render/integrator.h is in the tree.
 #if __has_include("render/integrator.h")
-#include <gtest/gtest.h>
-
 #include "fixtures.h"
 #include "oracle/oracle_image.h"
+
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::testing;
@@ -15,7 +15,7 @@ TransferFunction constant_red(double tau) {
     return TransferFunction({{0, 1, 0, 0, tau}, {1, 1, 0, 0, tau}});
 }
 
-}  // namespace
+} // namespace
 
 TEST(OracleImage, SingleTetIsOneMinusExpOfTheChordLength) {
     Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
@@ -37,7 +37,7 @@ TEST(OracleImage, SingleTetIsOneMinusExpOfTheChordLength) {
             ++covered;
             double len = (segs[0].t_out - segs[0].t_in) * length(cam.pixel_ray(i, j).dir);
             EXPECT_NEAR(p.a, -std::expm1(-2.0 * len), 1e-14);
-            EXPECT_NEAR(p.r, p.a, 1e-14);  // colour 1 * opacity, premultiplied
+            EXPECT_NEAR(p.r, p.a, 1e-14); // colour 1 * opacity, premultiplied
             EXPECT_EQ(p.g, 0.0);
         }
     EXPECT_GT(covered, 5);

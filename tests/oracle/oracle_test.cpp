@@ -1,8 +1,8 @@
 // The oracle against literal fixtures and against the exact brute force on small random meshes.
-#include <gtest/gtest.h>
-
 #include "fixtures.h"
 #include "raster/ray_hit.h"
+
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::testing;
@@ -14,7 +14,8 @@ struct Traced {
     Agreement agreement;
 };
 
-Traced trace_and_compare(const Mesh& m, const View& v, OracleOptions opt = {}, unsigned threads = 2) {
+Traced trace_and_compare(const Mesh& m, const View& v, OracleOptions opt = {},
+                         unsigned threads = 2) {
     Topology topo(m);
     topo.validate();
     Oracle oracle(m, topo, opt);
@@ -28,7 +29,7 @@ Traced trace_and_compare(const Mesh& m, const View& v, OracleOptions opt = {}, u
     return t;
 }
 
-}  // namespace
+} // namespace
 
 TEST(Oracle, TwoTetsSharingAFaceSeenFromAbove) {
     Mesh m = two_tets_sharing_face();
@@ -39,7 +40,7 @@ TEST(Oracle, TwoTetsSharingAFaceSeenFromAbove) {
     ASSERT_EQ(centre.size(), 2u);
     EXPECT_EQ(centre[0].cell, 0);
     EXPECT_EQ(centre[1].cell, 1);
-    EXPECT_EQ(centre[0].t_out, centre[1].t_in);  // the shared triangle, bit-identical
+    EXPECT_EQ(centre[0].t_out, centre[1].t_in); // the shared triangle, bit-identical
     EXPECT_LT(centre[0].t_in, centre[0].t_out);
     EXPECT_GT(t.agreement.segments, 20);
 }
@@ -113,17 +114,18 @@ TEST(Oracle, GeneralAlgorithmAgreesOnConvexCells) {
 TEST(Oracle, DegenerateCellIsNeverMet) {
     Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}});
     m.add_cell(CellType::tetra, {0, 1, 2, 3});
-    m.add_cell(CellType::tetra, {0, 1, 2, 4});  // flat: all four points in z = 0
+    m.add_cell(CellType::tetra, {0, 1, 2, 4}); // flat: all four points in z = 0
     Traced t = trace_and_compare(m, ortho_view({0.2, 0.2, 5}, {0.2, 0.2, 0}, 8, 8, 1.5, {0, 1, 0}));
     for (const CellSegment& s : t.lists.segments) EXPECT_EQ(s.cell, 0);
 }
 
 TEST(Oracle, EmptyMeshGivesEmptyLists) {
     Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 2, 0}});
-    m.add_cell(CellType::tetra, {0, 1, 2, 3});  // flat
+    m.add_cell(CellType::tetra, {0, 1, 2, 3}); // flat
     Topology topo(m);
     Oracle oracle(m, topo);
-    PixelLists lists = oracle.trace(Camera(ortho_view({0.3, 0.3, 4}, {0.3, 0.3, 0}, 4, 4, 2, {0, 1, 0})), 2);
+    PixelLists lists =
+        oracle.trace(Camera(ortho_view({0.3, 0.3, 4}, {0.3, 0.3, 0}, 4, 4, 2, {0, 1, 0})), 2);
     lists.validate(1);
     EXPECT_TRUE(lists.segments.empty());
     EXPECT_EQ(lists.stats.rays, 16u);
