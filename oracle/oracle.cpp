@@ -182,17 +182,26 @@ PixelLists Oracle::trace(const Camera& camera, unsigned threads) const {
     std::vector<Block> blocks(static_cast<std::size_t>((height + rows - 1) / rows));
     std::vector<Worker> workers(threads);
     std::atomic<std::size_t> next{0};
+    std::atomic<std::uint64_t> bytes{0};
+    std::atomic<bool> over_limit{false};
+    const std::uint64_t per_segment = sizeof(CellSegment) + sizeof(SegmentEnds);
     parallel_for(threads, threads, [&](std::size_t b, std::size_t e, unsigned) {
         for (std::size_t t = b; t < e; ++t) {
-            for (std::size_t k; (k = next.fetch_add(1)) < blocks.size();) {
+            for (std::size_t k; !over_limit && (k = next.fetch_add(1)) < blocks.size();) {
                 int j0 = static_cast<int>(k) * rows, j1 = std::min(height, j0 + rows);
                 for (int j = j0; j < j1; ++j)
                     for (int i = 0; i < width; ++i)
                         trace_pixel(*scene, geo, frame_of(camera, i, j), options_.force_general,
                                     workers[t], blocks[k]);
+                // Workers stop at the limit; the error is thrown after they have joined.
+                std::uint64_t mine = blocks[k].segments.size() * per_segment;
+                if (bytes.fetch_add(mine) + mine > options_.max_list_bytes) over_limit = true;
             }
         }
     });
+    if (over_limit)
+        throw ResourceError("oracle: the pixel lists exceed " +
+                            std::to_string(options_.max_list_bytes) + " bytes");
     PixelLists out = merge_blocks(width, height, blocks);
     OracleStats& st = out.stats;
     st.threads = threads;

@@ -12,6 +12,7 @@
 // conservative culling structure; it decides nothing. See oracle/README.md for the design and
 // the argument why no cell can be missed or invented.
 #include "core/json.h"
+#include "core/limits.h"
 #include "mesh/mesh.h"
 #include "mesh/topology.h"
 #include "predicates/predicates.h"
@@ -116,6 +117,8 @@ struct OracleOptions {
     // tests: it must agree with the convex fast path.
     bool force_general = false;
     int rows_per_task = 4; // work unit of the parallel trace
+    // trace() throws ResourceError when the lists would exceed this many bytes.
+    std::uint64_t max_list_bytes = default_limits().max_bytes;
 };
 
 class EmbreeScene;
@@ -131,7 +134,8 @@ class Oracle {
     Oracle& operator=(const Oracle&) = delete;
 
     // Exact coverage and order (see the file comment), approximate t and s. Parallel over
-    // pixel rows with `threads` workers, each with its own ExactContext.
+    // pixel rows with `threads` workers, each with its own ExactContext. Throws ResourceError
+    // when the image exceeds Limits::max_pixels or the lists OracleOptions::max_list_bytes.
     PixelLists trace(const Camera& camera, unsigned threads) const;
 
     // Re-checks, exactly from the segment ends, that every list is sorted and disjoint and

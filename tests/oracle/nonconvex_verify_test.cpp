@@ -149,6 +149,19 @@ TEST(PixelLists, ThreadCountDoesNotChangeTheLists) {
     EXPECT_EQ(a.stats.exact.total(), b.stats.exact.total());
 }
 
+TEST(PixelLists, ListsLargerThanTheLimitAreAResourceError) {
+    Mesh m = tet_grid(2, 2, 2, 0.2, 8);
+    Topology topo(m);
+    OracleOptions opt;
+    opt.max_list_bytes = 1000;
+    Oracle oracle(m, topo, opt);
+    Camera cam(perspective_view({5, 4, 3}, {1, 1, 1}, 20, 17, 35));
+    EXPECT_THROW(oracle.trace(cam, 2), ResourceError);
+    opt.max_list_bytes = 1 << 24;
+    Oracle roomy(m, topo, opt);
+    EXPECT_NO_THROW(roomy.trace(cam, 2));
+}
+
 TEST(Verify, CorrectOrderHasNoViolationsReversedOrderHasSome) {
     Mesh m = two_tets_sharing_face();
     Topology topo(m);
