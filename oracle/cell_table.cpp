@@ -51,10 +51,6 @@ int32_t geometric_id(const Topology& topo, std::size_t c, const std::array<int32
     return -1;
 }
 
-} // namespace
-
-namespace {
-
 // Adds (or finds) the cell edge between local vertices a and b; returns its index within the
 // cell and whether the triangle traverses it against its stored orientation.
 uint8_t cell_edge(std::vector<LocalEdge>& edges, std::size_t begin, std::span<const int32_t> ids,
