@@ -4,6 +4,7 @@
 #include "core/check.h"
 #include "oracle/cell_clip.h"
 #include "raster/ray_hit.h"
+#include "render/renderer.h"
 
 #include <algorithm>
 #include <span>
@@ -152,10 +153,9 @@ inline TriClass classify(CellWork& w, const LocalTri& t) {
     return r;
 }
 
-// s at t = 0 on the chord from the entry hit (t <= 0) to the exit hit, linear in t.
+// s at t = 0 on the chord from the entry hit (t <= 0) to the exit hit (render/renderer.h).
 inline double eye_scalar(const RayHit& in, const RayHit& out) {
-    if (!(out.t > in.t) || in.t >= 0) return in.s;
-    return in.s + (out.s - in.s) * ((0.0 - in.t) / (out.t - in.t));
+    return vo::eye_scalar(in.t, in.s, out.t, out.s);
 }
 
 // The general (winding-number) algorithm, cell_clip_general.cpp.

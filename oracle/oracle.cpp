@@ -203,6 +203,7 @@ PixelLists Oracle::trace(const Camera& camera, unsigned threads) const {
         throw ResourceError("oracle: the pixel lists exceed " +
                             std::to_string(options_.max_list_bytes) + " bytes");
     PixelLists out = merge_blocks(width, height, blocks);
+    out.constant_field = mesh_->point_scalars.empty();
     OracleStats& st = out.stats;
     st.threads = threads;
     st.rays = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);

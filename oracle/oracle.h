@@ -91,6 +91,7 @@ struct PixelLists {
     std::vector<int64_t> offsets{0}; // width * height + 1
     std::vector<CellSegment> segments;
     std::vector<SegmentEnds> ends; // parallel to segments
+    bool constant_field = false;   // the mesh has no point scalars (s values are 0)
     OracleStats stats;
 
     std::size_t pixel_index(int i, int j) const {

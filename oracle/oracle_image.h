@@ -6,6 +6,7 @@
 // that the renderer, which composites the same values with the same integrator, differs from
 // this image only through order or coverage.
 #include "oracle/oracle.h"
+#include "render/image.h"
 #include "render/integrator.h"
 #include "render/transfer_function.h"
 
@@ -13,18 +14,11 @@
 
 namespace vo {
 
-struct OracleImage {
-    int width = 0, height = 0;
-    std::vector<SegmentRGBA> pixels; // row-major, premultiplied
-    const SegmentRGBA& at(int i, int j) const {
-        return pixels[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
-                      static_cast<std::size_t>(i)];
-    }
-};
-
-// Per pixel: C = over(segment, C) from the farthest segment to the nearest, each segment
-// integrated over its world length (t_out - t_in) |dir| from s_in (near end) to s_out.
-OracleImage oracle_image(const PixelLists& lists, const Camera& camera, const TransferFunction& tf,
-                         const Integrator& integrator = {}, unsigned threads = 1);
+// Per pixel: C = over(segment, C) from the farthest segment to the nearest (in double, as the
+// renderer), each segment integrated over its world length (t_out - t_in) |dir| from s_in (near
+// end) to s_out; a mesh without point scalars is rendered with the renderer's constant
+// (smin + smax) / 2. Stored as float.
+Image oracle_image(const PixelLists& lists, const Camera& camera, const TransferFunction& tf,
+                   const Integrator& integrator = {}, unsigned threads = 1);
 
 } // namespace vo

@@ -2,6 +2,8 @@
 
 #include "core/error.h"
 
+#include <algorithm>
+#include <queue>
 #include <string>
 
 namespace vo {
@@ -50,6 +52,42 @@ OrderCheck check_order(const PixelLists& lists, std::span<const int32_t> order,
         }
     }
     return r;
+}
+
+std::vector<int32_t> order_from_lists(const PixelLists& lists, std::size_t num_cells) {
+    std::vector<std::pair<int32_t, int32_t>> edges; // (farther, nearer)
+    for (std::size_t p = 0; p + 1 < lists.offsets.size(); ++p) {
+        auto segs = lists.at(p);
+        for (std::size_t k = 1; k < segs.size(); ++k)
+            if (segs[k].cell != segs[k - 1].cell)
+                edges.emplace_back(segs[k].cell, segs[k - 1].cell);
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    std::vector<int64_t> first(num_cells + 1, 0);
+    std::vector<int32_t> indegree(num_cells, 0);
+    for (const auto& [from, to] : edges) {
+        ++first[static_cast<std::size_t>(from) + 1];
+        ++indegree[static_cast<std::size_t>(to)];
+    }
+    for (std::size_t c = 0; c < num_cells; ++c) first[c + 1] += first[c];
+    std::priority_queue<int32_t, std::vector<int32_t>, std::greater<>> ready;
+    for (std::size_t c = 0; c < num_cells; ++c)
+        if (indegree[c] == 0) ready.push(static_cast<int32_t>(c));
+    std::vector<int32_t> order;
+    order.reserve(num_cells);
+    while (!ready.empty()) {
+        int32_t c = ready.top();
+        ready.pop();
+        order.push_back(c);
+        for (int64_t e = first[static_cast<std::size_t>(c)];
+             e < first[static_cast<std::size_t>(c) + 1]; ++e) {
+            int32_t to = edges[static_cast<std::size_t>(e)].second;
+            if (--indegree[static_cast<std::size_t>(to)] == 0) ready.push(to);
+        }
+    }
+    if (order.size() != num_cells) order.clear();
+    return order;
 }
 
 void write_json(JsonWriter& w, const OrderCheck& c) {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace vo {
@@ -35,5 +36,11 @@ OrderCheck check_order(const PixelLists& lists, std::span<const int32_t> order,
                        std::size_t num_cells, std::size_t max_examples = 10);
 
 void write_json(JsonWriter& w, const OrderCheck& c);
+
+// An order consistent with every pixel list (each farther cell before the nearer one next to
+// it), by a topological sort of those relations; cells met by no ray come first, ties by cell
+// index. Empty when the relations are cyclic (no order satisfies every pixel). Exact, given
+// exact lists.
+std::vector<int32_t> order_from_lists(const PixelLists& lists, std::size_t num_cells);
 
 } // namespace vo

@@ -194,3 +194,22 @@ TEST(Verify, OrderMustBeAPermutation) {
     std::vector<int32_t> fine{1, 0};
     EXPECT_NO_THROW(check_order(empty, fine, 2));
 }
+
+TEST(Verify, OrderFromListsSatisfiesEveryPixelOrIsEmptyWhenCyclic) {
+    Mesh m = tet_grid(2, 2, 1, 0.2, 6);
+    Topology topo(m);
+    Oracle oracle(m, topo);
+    PixelLists lists =
+        oracle.trace(Camera(perspective_view({4, 3, 3}, {1, 1, 0.5}, 16, 16, 40)), 2);
+    std::vector<int32_t> order = order_from_lists(lists, m.num_cells());
+    ASSERT_EQ(order.size(), m.num_cells());
+    EXPECT_TRUE(check_order(lists, order, m.num_cells()).ok());
+    // Hand-made lists with a cycle 0 < 1 < 2 < 0 over three pixels.
+    PixelLists cyc;
+    cyc.width = 3, cyc.height = 1;
+    cyc.offsets = {0, 2, 4, 6};
+    cyc.segments = {{0, 0, 1, 0, 0}, {1, 1, 2, 0, 0}, {1, 0, 1, 0, 0},
+                    {2, 1, 2, 0, 0}, {2, 0, 1, 0, 0}, {0, 1, 2, 0, 0}};
+    cyc.ends.resize(6);
+    EXPECT_TRUE(order_from_lists(cyc, 3).empty());
+}
