@@ -1,0 +1,196 @@
+// visorder verify MESH --view V [--sorter S | --order FILE]: an order checked against the oracle.
+#ifdef VISORDER_WITH_ORACLE
+#include "common.h"
+#include "core/error.h"
+#include "core/timer.h"
+#include "format.h"
+#include "image_out.h"
+#include "junit.h"
+#include "mesh/topology.h"
+#include "oracle/verification.h"
+#include "order_file.h"
+#include "report.h"
+#include "sort/sorter.h"
+#include "tf_arg.h"
+#include "view_arg.h"
+
+#include <filesystem>
+#include <ostream>
+#include <sstream>
+
+namespace vo::cli {
+
+namespace {
+
+const char* kHelp =
+    R"HELP(usage: visorder verify MESH --view V [--sorter S | --order FILE] [--tf TF] [--threads N]
+                      [--size WxH] [--images DIR] [--no-images] [--junit FILE] [--json]
+
+Checks a visibility order for one view against the exact ray-per-pixel oracle: the order
+violations (pixels where a cell met nearer along the pixel's ray is composited before a farther
+one; the first few listed by pixel and cells), the image error of the software renderer in that
+order against the oracle's reference image (max abs, RMSE, pixels over 1e-5), the cycles the
+sorter found, and the time of each stage. The order is a sorter's (default sxmpvo) or a user's
+order file (one file cell id per line, back to front): verify your own renderer's sort with
+--order.
+
+An image-space correct order of convex cells gives an image bit-identical to the oracle's
+(README, "Guarantees").
+
+options:
+  --sorter S | --order FILE   the order to check (default: --sorter sxmpvo)
+  --tf TF          transfer function file, inline JSON or preset (default: default)
+  --images DIR     write DIR/render.png, DIR/oracle.png, DIR/diff.png (differences in white over
+                   the dimmed image, as the paper's Fig. 8c) and DIR/render.npy, DIR/oracle.npy
+  --no-images      check the order only (no rendering)
+  --junit FILE     a JUnit XML report (one test case)
+  --threads N      threads for sorting, tracing and rendering (default 1; 0: all)
+
+exit status: 0 no violation and no cycle; 1 violations or a cyclic view; 2 bad usage; 3 invalid
+input (also a malformed order file); 4 a resource limit.
+
+examples:
+  visorder verify helix.vtk --view auto:0,1,0.3 --sorter centroid --images out/
+  visorder verify mesh.vtk --view view.json --order my_renderer_order.txt --junit verify.xml
+)HELP";
+
+struct VerifyRun {
+    std::string mesh_path, order_label;
+    View view;
+    SortStats sort;
+    double read_s = 0, topo_s = 0, sort_s = 0, build_s = 0;
+    bool cyclic = false;
+    std::vector<Cycle> cycles;
+};
+
+std::string violation_text(const Mesh& mesh, const OrderCheck& c) {
+    std::ostringstream s;
+    for (const OrderViolation& v : c.first)
+        s << "    pixel (" << v.i << ", " << v.j << "): cell " << mesh.file_id(static_cast<std::size_t>(v.near_cell))
+          << " is nearer than cell " << mesh.file_id(static_cast<std::size_t>(v.far_cell)) << " but composited before it\n";
+    return s.str();
+}
+
+void write_images(const VerifyResult& r, const std::string& dir) {
+    std::filesystem::create_directories(dir);
+    float bg[3] = {0, 0, 0};
+    write_image(r.rendered, dir + "/render.png", bg);
+    write_image(r.reference, dir + "/oracle.png", bg);
+    write_npy(r.rendered, dir + "/render.npy");
+    write_npy(r.reference, dir + "/oracle.npy");
+    write_png_rgb8(difference_rgb8(r.rendered, r.reference, r.reference, 20.0), r.rendered.width, r.rendered.height,
+                   dir + "/diff.png");
+}
+
+void report_json(Io& io, const VerifyRun& run, const Topology& topo, const VerifyResult& r) {
+    JsonWriter w;
+    w.begin_object().field("mesh", run.mesh_path).field("order", run.order_label).field("ok", r.ok() && !run.cyclic);
+    w.key("view");
+    write_view(w, run.view);
+    w.key("violations");
+    write_json(w, r.order);
+    if (r.images) {
+        w.key("image_error").begin_object().field("max_abs", r.image.max_abs).field("rmse", r.image.rmse);
+        w.field("pixels_over_1e-5", r.image.over_1e5).field("pixels_differing", r.image.differing).end_object();
+    }
+    w.field("cyclic", run.cyclic);
+    w.key("cycles").begin_array();
+    for (const Cycle& c : run.cycles) {
+        w.begin_object().field("verified", c.verified).field("component_size", c.component_size);
+        w.key("cells").begin_array();
+        for (int32_t cell : c.cells) w.value(topo.mesh().file_id(static_cast<std::size_t>(cell)));
+        w.end_array().end_object();
+    }
+    w.end_array();
+    w.key("oracle");
+    write_json(w, r.oracle);
+    w.key("times_s").begin_object().field("read", run.read_s).field("topology", run.topo_s).field("sort", run.sort_s);
+    w.field("oracle_build", run.build_s).field("trace", r.times.trace).field("check", r.times.check);
+    w.field("render", r.times.render).field("reference_image", r.times.reference).end_object();
+    w.end_object();
+    emit_json(io, w);
+}
+
+void report_text(Io& io, const VerifyRun& run, const Topology& topo, const VerifyResult& r) {
+    const View& v = run.view;
+    io.out << "verify " << run.mesh_path << ": " << run.order_label << ", " << v.width << "x" << v.height << " "
+           << to_string(v.projection) << "\n";
+    io.out << row("pixels covered", group(r.order.covered_pixels) + " of " + group(r.order.pixels));
+    io.out << row("order violations", group(r.order.violating_pixels) + " pixels (" +
+                                          group(r.order.violating_pairs) + " segment pairs)");
+    io.out << violation_text(topo.mesh(), r.order);
+    if (r.images) {
+        io.out << row("image error", "max " + format_real(r.image.max_abs) + ", RMSE " + format_real(r.image.rmse) +
+                                         ", " + group(r.image.over_1e5) + " pixels over 1e-5");
+        io.out << row("bit-identical pixels", group(r.order.pixels - r.image.differing) + " of " + group(r.order.pixels));
+    }
+    io.out << row("cycles", run.cyclic ? std::to_string(run.cycles.size()) + " reported (see visorder cycles)" : "none");
+    io.out << row("times", "sort " + format_seconds(run.sort_s) + ", oracle " +
+                               format_seconds(run.build_s + r.times.trace) + ", check " + format_seconds(r.times.check) +
+                               ", render " + format_seconds(r.times.render) + ", reference " +
+                               format_seconds(r.times.reference));
+    io.out << row("exact adjudications", group(static_cast<int64_t>(r.oracle.exact.total())) + " (oracle)");
+    io.out << "  " << (r.ok() && !run.cyclic ? "PASS" : "FAIL") << "\n";
+}
+
+int run_verify(const std::vector<std::string>& argv, Io& io) {
+    Args args("verify", argv,
+              {{"view", true}, {"sorter", true}, {"order", true}, {"tf", true}, {"threads", true},
+               {"size", true}, {"images", true}, {"no-images", false}, {"junit", true}, {"scalar", true},
+               {"json", false}});
+    VerifyRun run;
+    run.mesh_path = args.positional(0, "MESH");
+    args.expect_positionals(1);
+    if (!args.value("view")) throw UsageError("verify: missing --view V");
+    args.exclusive("sorter", "order");
+    args.exclusive("images", "no-images");
+    std::string sorter_name = args.value("order") ? "" : checked_sorter_name(args);
+    run.order_label = args.value("order") ? "order " + *args.value("order") : "sorter " + sorter_name;
+    unsigned threads = threads_option(args);
+    ViewArg view_arg(*args.value("view"), "verify");
+    Mesh mesh = load_mesh(run.mesh_path, args.value("scalar").value_or(""), io, run.read_s);
+    TransferFunction tf = resolve_tf(args.value("tf").value_or("default"), mesh, "verify");
+    run.view = view_arg.resolve(mesh.bounds(), size_option(args));
+    Camera cam(run.view, view_arg.label());
+    Stopwatch clock;
+    Topology topo(mesh);
+    run.topo_s = clock.lap();
+    std::vector<int32_t> order;
+    if (args.value("order")) {
+        order = read_order_file(*args.value("order"), mesh);
+    } else {
+        SortOptions so;
+        so.threads = threads;
+        SortResult sr = make_sorter(sorter_name, topo)->sort(cam, so);
+        order = std::move(sr.order), run.cyclic = sr.cyclic(), run.cycles = std::move(sr.cycles);
+    }
+    run.sort_s = clock.lap();
+    Oracle oracle(mesh, topo);
+    Renderer renderer(topo);
+    run.build_s = clock.lap();
+    VerifyOptions vo_opt;
+    vo_opt.threads = threads, vo_opt.images = !args.flag("no-images"), vo_opt.keep_images = args.value("images").has_value();
+    VerifyResult r = verify_order(oracle, renderer, cam, order, tf, vo_opt);
+    if (args.value("images")) write_images(r, *args.value("images"));
+    if (args.flag("json")) report_json(io, run, topo, r);
+    else report_text(io, run, topo, r);
+    bool ok = r.ok() && !run.cyclic;
+    if (auto junit = args.value("junit")) {
+        JunitCase c{"verify " + run.order_label + " " + view_arg.label(), "visorder.verify",
+                    clock.seconds(), !ok, "", "", false};
+        if (!ok) {
+            c.message = group(r.order.violating_pixels) + " violating pixels" + (run.cyclic ? ", cyclic view" : "");
+            c.details = violation_text(mesh, r.order);
+        }
+        write_junit(*junit, "visorder verify", {c});
+    }
+    return ok ? 0 : 1;
+}
+
+const CommandRegistrar kVerify({"verify", "check an order against the exact oracle: violations, image error",
+                                kHelp, 50, run_verify});
+
+} // namespace
+
+} // namespace vo::cli
+#endif

@@ -1,0 +1,44 @@
+#pragma once
+// One verification of an order for one view (what `visorder verify` and the fuzz campaigns run):
+// the oracle's exact pixel lists, the order's violations against them, and the software
+// renderer's image in that order against the oracle's reference image.
+#include <cstdint>
+#include <vector>
+
+#include "oracle/oracle.h"
+#include "oracle/verify.h"
+#include "render/image.h"
+#include "render/renderer.h"
+
+namespace vo {
+
+struct VerifyOptions {
+    unsigned threads = 1;
+    bool images = true;             // render and compare images (false: violations only)
+    bool keep_images = false;       // keep both images in the result
+    Integrator integrator;          // exact by default
+    std::size_t max_examples = 10;  // violations listed
+};
+
+struct VerifyTimes {
+    double trace = 0, check = 0, render = 0, reference = 0;
+};
+
+struct VerifyResult {
+    OrderCheck order;       // exact, given the exact lists
+    ImageError image;       // renderer in this order vs oracle (when images)
+    bool images = false;
+    Image rendered, reference;  // when keep_images
+    OracleStats oracle;
+    RenderStats render;
+    VerifyTimes times;
+    bool ok() const { return order.ok(); }
+};
+
+// `order` must be a permutation of the cells (InputError otherwise). Exact coverage and order;
+// the images are approximate (double integration, float storage).
+VerifyResult verify_order(const Oracle& oracle, const Renderer& renderer, const Camera& cam,
+                          const std::vector<int32_t>& order, const TransferFunction& tf,
+                          const VerifyOptions& opt);
+
+}  // namespace vo
