@@ -56,8 +56,12 @@ struct ExactContext {
 
 namespace detail {
 
+// max(a, b) that propagates a NaN in either argument (so that a NaN factor fails
+// factor_in_range and goes to the exact path), and inlines to a few instructions, unlike
+// std::fmax, which drops NaNs and is a library call.
+inline double nan_max(double a, double b) { return (a > b || a != a) ? a : b; }
 inline double max_abs3(const Vec3& v) {
-    return std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
+    return nan_max(std::fabs(v.x), nan_max(std::fabs(v.y), std::fabs(v.z)));
 }
 
 // The sign of `value` if |value| exceeds the bound for a k-rounding polynomial of the given
@@ -96,8 +100,8 @@ inline Sign resolve(ExactContext& ctx, PredicateKind kind, Sign float_sign, Exac
 inline Sign orient2d(Vec2 a, Vec2 b, Vec2 c, ExactContext& ctx) {
     Vec2 u = b - a, v = c - a;
     double m1 = u.x * v.y, m2 = u.y * v.x;
-    double f = std::fmax(std::fmax(std::fabs(u.x), std::fabs(u.y)),
-                         std::fmax(std::fabs(v.x), std::fabs(v.y)));
+    double f = detail::nan_max(detail::nan_max(std::fabs(u.x), std::fabs(u.y)),
+                         detail::nan_max(std::fabs(v.x), std::fabs(v.y)));
     bool certain;
     Sign s = detail::filter(m1 - m2, std::fabs(m1) + std::fabs(m2), f, 4, 2, certain);
     if (certain) return s;
@@ -111,7 +115,7 @@ inline Sign orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
     Vec3 p = b - a, q = c - a, v = d - a;
     double mag;
     double det = detail::det3(p, q, v, mag);
-    double f = std::fmax(detail::max_abs3(p), std::fmax(detail::max_abs3(q), detail::max_abs3(v)));
+    double f = detail::nan_max(detail::max_abs3(p), detail::nan_max(detail::max_abs3(q), detail::max_abs3(v)));
     bool certain;
     Sign s = detail::filter(det, mag, f, 8, 3, certain);
     if (certain) return s;
@@ -125,7 +129,7 @@ inline Sign orient_dir(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
     Vec3 p = b - a, q = c - a;
     double mag;
     double det = detail::det3(p, q, v, mag);
-    double f = std::fmax(detail::max_abs3(p), std::fmax(detail::max_abs3(q), detail::max_abs3(v)));
+    double f = detail::nan_max(detail::max_abs3(p), detail::nan_max(detail::max_abs3(q), detail::max_abs3(v)));
     bool certain;
     Sign s = detail::filter(det, mag, f, 7, 3, certain);
     if (certain) return s;
@@ -140,7 +144,7 @@ inline Sign ray_side(const Vec3& a, const Vec3& b, const Vec3& o, const Vec3& d,
     Vec3 p = a - o, q = b - o;
     double mag;
     double det = detail::det3(p, q, d, mag);
-    double f = std::fmax(detail::max_abs3(p), std::fmax(detail::max_abs3(q), detail::max_abs3(d)));
+    double f = detail::nan_max(detail::max_abs3(p), detail::nan_max(detail::max_abs3(q), detail::max_abs3(d)));
     bool certain;
     Sign s = detail::filter(det, mag, f, 7, 3, certain);
     if (certain) return s;
@@ -153,7 +157,7 @@ inline Sign det_dir(const Vec3& a, const Vec3& b, const Vec3& v, const Vec3& w,
     Vec3 p = b - a;
     double mag;
     double det = detail::det3(v, w, p, mag);  // det(p, v, w) = p . (v x w)
-    double f = std::fmax(detail::max_abs3(p), std::fmax(detail::max_abs3(v), detail::max_abs3(w)));
+    double f = detail::nan_max(detail::max_abs3(p), detail::nan_max(detail::max_abs3(v), detail::max_abs3(w)));
     bool certain;
     Sign s = detail::filter(det, mag, f, 6, 3, certain);
     if (certain) return s;
@@ -170,8 +174,8 @@ inline Sign cross_dot(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d
             std::fabs(p.x * q.y) + std::fabs(p.y * q.x)};
     Vec3 m2{std::fabs(r.y * s.z) + std::fabs(r.z * s.y), std::fabs(r.z * s.x) + std::fabs(r.x * s.z),
             std::fabs(r.x * s.y) + std::fabs(r.y * s.x)};
-    double mf = std::fmax(std::fmax(detail::max_abs3(p), detail::max_abs3(q)),
-                          std::fmax(detail::max_abs3(r), detail::max_abs3(s)));
+    double mf = detail::nan_max(detail::nan_max(detail::max_abs3(p), detail::max_abs3(q)),
+                          detail::nan_max(detail::max_abs3(r), detail::max_abs3(s)));
     bool certain;
     Sign sg = detail::filter(dot(n1, n2), dot(m1, m2), mf, 11, 4, certain);
     if (certain) return sg;

@@ -20,7 +20,7 @@ double round_up(double b) { return b * (1.0 + 64.0 * kU) + bounds::underflow_sla
 double threshold(double b) { return b * (1.0 + 4.0 * kU) / (1.0 - kU); }
 
 bool in_range(const Vec3& a, const Vec3& b) {
-    double f = std::fmax(detail::max_abs3(a), detail::max_abs3(b));
+    double f = detail::nan_max(detail::max_abs3(a), detail::max_abs3(b));
     return bounds::factor_in_range(f) || f == 0.0;
 }
 

@@ -50,6 +50,11 @@ PnGraph::PnGraph(std::size_t ncells, const std::vector<PnCollector>& parts) {
     std::vector<std::size_t> idx;
     for (std::size_t c = 0; c < ncells; ++c) {
         auto b = static_cast<std::size_t>(count[c]), e = static_cast<std::size_t>(count[c + 1]);
+        if (e - b <= 1) {  // nothing to merge
+            if (e > b) occluded_.push_back(occ[b]), evidence_.push_back(ev[b]);
+            offset_[c + 1] = static_cast<int64_t>(occluded_.size());
+            continue;
+        }
         idx.resize(e - b);
         for (std::size_t k = b; k < e; ++k) idx[k - b] = k;
         std::stable_sort(idx.begin(), idx.end(), [&](std::size_t x, std::size_t y) { return occ[x] < occ[y]; });
