@@ -2,6 +2,7 @@
 
 #include "core/check.h"
 #include "core/error.h"
+#include "sort/baselines.h"
 #include "sort/sxmpvo.h"
 
 namespace vo {
@@ -9,12 +10,19 @@ namespace vo {
 std::unique_ptr<Sorter> make_sorter(const std::string& name, const Topology& topo) {
     if (name == "sxmpvo") return std::make_unique<SxmpvoSorter>(topo, true);
     if (name == "mpvo") return std::make_unique<SxmpvoSorter>(topo, false);
+    if (name == "mpvonc") return std::make_unique<MpvoncSorter>(topo);
+    using Metric = CentroidSorter::Metric;
+    if (name == "centroid") return std::make_unique<CentroidSorter>(topo, Metric::distance);
+    if (name == "centroid-vtk") return std::make_unique<CentroidSorter>(topo, Metric::view_depth);
+    if (name == "power") return std::make_unique<PowerSorter>(topo);
     std::string known;
     for (const auto& n : sorter_names()) known += (known.empty() ? "" : ", ") + n;
     throw UsageError("unknown sorter '" + name + "' (known: " + known + ")");
 }
 
-std::vector<std::string> sorter_names() { return {"sxmpvo", "mpvo"}; }
+std::vector<std::string> sorter_names() {
+    return {"sxmpvo", "mpvo", "mpvonc", "centroid", "centroid-vtk", "power"};
+}
 
 void validate_order(const std::vector<int32_t>& order, std::size_t n) {
     VO_CHECK(order.size() == n);
