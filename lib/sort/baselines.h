@@ -46,12 +46,13 @@ class MpvoncSorter : public Sorter {
 // Centroid sorts (approximate keys, a heuristic: no guarantee beyond "every cell once").
 //  - distance ("centroid"): decreasing distance of the cell's vertex centroid to the eye
 //    (perspective); orthographic: decreasing depth (c - eye) . f along the view direction f.
-//  - view_depth ("centroid-vtk"): VTK's vtkCellCenterDepthSort, which evaluates each cell's
-//    parametric centre in world space and sorts by its dot product with the camera's direction
-//    of projection (position - focal point), for perspective and parallel projections alike,
-//    in float, by quicksort (ties in no defined order). Here: decreasing c . f with the vertex
-//    centroid (VTK's parametric centre is the vertex centroid for tetrahedra, hexahedra and
-//    wedges, not for pyramids), in double, ties by index.
+//  - view_depth ("centroid-vtk"): VTK's vtkCellCenterDepthSort evaluates each cell's
+//    parametric centre in world space (float) and, back to front, sorts by increasing dot
+//    product with the vector from the focal point to the camera position, i.e. by decreasing
+//    depth along the direction of projection, for perspective and parallel projections alike,
+//    by a quicksort (equal depths in no defined order). Here: decreasing (c - eye) . f with the
+//    vertex centroid c (VTK's parametric centre is the vertex centroid for tetrahedra,
+//    hexahedra and wedges, not for pyramids: (0.4, 0.4, 0.2)), in double, ties by index.
 // stats.times.dfs holds the whole per-view time (keys and sort).
 class CentroidSorter : public Sorter {
   public:
@@ -118,8 +119,9 @@ PowerSphere power_sphere(const Mesh& mesh, std::size_t cell, bool degenerate);
 std::vector<Vec3> cell_centroids(const Mesh& mesh, unsigned threads = 1);
 
 // Indices 0..keys.size()-1 by decreasing key, equal keys by increasing index (-0 equals +0,
-// NaN keys come last): an LSD radix sort on 11-bit digits of the keys' order-preserving 64-bit
-// images, skipping digits that all keys share. O(n) time, 20 n + 48K bytes of scratch
+// NaN keys come last), exactly in double: an LSD radix sort (11-bit digits, digits that all
+// keys share skipped) of the keys rounded to float, then each run of equal floats sorted by
+// the doubles. O(n) time unless many keys agree to 24 bits; 12 n + 24K bytes of scratch
 // (*scratch_bytes, when given).
 std::vector<int32_t> order_by_decreasing(const std::vector<double>& keys,
                                          std::size_t* scratch_bytes = nullptr);

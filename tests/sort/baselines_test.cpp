@@ -9,11 +9,13 @@
 #include "families/helix.h"
 #include "families/registry.h"
 #include "families/slabs.h"
+#include "mesh/io/mesh_io.h"
 #include "predicates/reference.h"
 #include "sort/baselines.h"
 #include "sort/sxmpvo.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <gtest/gtest.h>
 #include <map>
 #include <random>
@@ -186,15 +188,23 @@ TEST(DecreasingOrder, LiteralKeysTiesAndSpecialValues) {
     EXPECT_EQ(order_by_decreasing({42.0}), (std::vector<int32_t>{0}));
 }
 
-// Seeded property test against std::stable_sort, with many ties and keys sharing high digits.
+// Seeded property test against std::stable_sort: many ties, keys sharing high digits, keys
+// equal as floats but not as doubles.
 TEST(DecreasingOrder, MatchesStableSort) {
     std::mt19937_64 rng(5);
-    for (int trial = 0; trial < 6; ++trial) {
+    for (int trial = 0; trial < 8; ++trial) {
         std::size_t n = 1 + rng() % 50000;
         std::vector<double> keys(n);
         std::uniform_real_distribution<double> U(trial % 2 ? 1000.0 : -1e6,
                                                  trial % 2 ? 1001.0 : 1e6);
-        for (double& k : keys) k = trial >= 4 ? double(rng() % 37) : U(rng);
+        for (double& k : keys) {
+            if (trial < 4)
+                k = U(rng);
+            else if (trial < 6)
+                k = double(rng() % 37); // many exact ties
+            else
+                k = 1.0 + double(rng() % 5000) * 0x1p-40; // equal as floats, not as doubles
+        }
         std::vector<int32_t> expect(n);
         for (std::size_t i = 0; i < n; ++i) expect[i] = static_cast<int32_t>(i);
         std::stable_sort(expect.begin(), expect.end(), [&](int32_t a, int32_t b) {
@@ -202,7 +212,7 @@ TEST(DecreasingOrder, MatchesStableSort) {
         });
         std::size_t scratch = 0;
         EXPECT_EQ(order_by_decreasing(keys, &scratch), expect) << "trial " << trial;
-        EXPECT_GE(scratch, 20 * n);
+        EXPECT_GE(scratch, 12 * n);
     }
 }
 
@@ -259,31 +269,51 @@ TEST(Baselines, RegisteredByName) {
     EXPECT_THROW(make_sorter("bogus", topo), UsageError);
 }
 
-// Every sorter returns each cell exactly once on every family, from perspective, orthographic
-// and inside views, deterministically, with the same order on one thread and two.
+namespace {
+
+// Every sorter's order of every view is a permutation, the same on one thread and two.
+void expect_permutations(const Topology& topo, const std::vector<View>& views,
+                         const std::string& what) {
+    for (const View& v : views) {
+        Camera cam(v);
+        for (const std::string& name : sorter_names()) {
+            auto s = make_sorter(name, topo);
+            SortOptions two;
+            two.threads = 2;
+            SortResult r = s->sort(cam, {}), again = s->sort(cam, two);
+            validate_order(r.order, topo.num_cells());
+            EXPECT_EQ(r.order, again.order) << what << " " << name;
+            EXPECT_EQ(r.stats.n, static_cast<int64_t>(topo.num_cells()));
+            EXPECT_GT(r.stats.peak_bytes, 4 * topo.num_cells());
+            EXPECT_GE(r.stats.times.total(), 0.0);
+            if (name == "centroid" || name == "centroid-vtk" || name == "power") {
+                EXPECT_FALSE(r.cyclic());
+            }
+        }
+    }
+}
+
+} // namespace
+
+// Every family, from perspective, orthographic and inside views.
 TEST(Baselines, PermutationsOnEveryFamily) {
     std::mt19937 rng(17);
     for (const auto& fam : families::registry()) {
         Mesh m = families::generate(fam.name, small_params(fam.name), 3);
         Topology topo(m);
-        for (const View& v : views_of(m.bounds(), rng, 3)) {
-            Camera cam(v);
-            for (const std::string& name : kBaselines) {
-                auto s = make_sorter(name, topo);
-                SortOptions two;
-                two.threads = 2;
-                SortResult r = s->sort(cam, {}), again = s->sort(cam, two);
-                validate_order(r.order, topo.num_cells());
-                EXPECT_EQ(r.order, again.order) << fam.name << " " << name;
-                EXPECT_EQ(r.stats.n, static_cast<int64_t>(topo.num_cells()));
-                EXPECT_GT(r.stats.peak_bytes, 4 * topo.num_cells());
-                EXPECT_GE(r.stats.times.total(), 0.0);
-                if (name != "mpvonc") {
-                    EXPECT_FALSE(r.cyclic());
-                }
-            }
-        }
+        expect_permutations(topo, views_of(m.bounds(), rng, 3), fam.name);
     }
+}
+
+// Real data: spx (../shared/data/spx.inp) has a degenerate cell and mixed orientations.
+TEST(Baselines, PermutationsOnSpx) {
+    std::string path = std::string(VISORDER_SHARED_DATA) + "/spx.inp";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent";
+    Mesh m = read_mesh(path);
+    Topology topo(m);
+    ASSERT_EQ(topo.report().degenerate, 1);
+    std::mt19937 rng(23);
+    expect_permutations(topo, views_of(m.bounds(), rng, 3), "spx");
 }
 
 // Degenerate (zero-volume) cells have no faces, but every sorter still emits them.
