@@ -24,7 +24,7 @@ Relation RelationGraph::relation_before(int32_t c, int64_t pos) const {
 }
 
 DfsResult depth_first_order(const RelationGraph& g, const std::vector<uint8_t>& has_front,
-                            std::size_t keep_broken) {
+                            std::size_t keep_broken, const std::vector<int32_t>* roots) {
     const std::size_t n = g.num_cells();
     DfsResult res;
     res.order.reserve(n);
@@ -57,6 +57,9 @@ DfsResult depth_first_order(const RelationGraph& g, const std::vector<uint8_t>& 
             }
         }
     };
+    if (roots)
+        for (int32_t r : *roots)
+            if (state[static_cast<std::size_t>(r)] == fresh) ++res.sinks, visit(r);
     for (std::size_t c = 0; c < n; ++c)
         if (!has_front[c] && state[c] == fresh) ++res.sinks, visit(static_cast<int32_t>(c));
     for (std::size_t c = 0; c < n; ++c)

@@ -55,53 +55,6 @@ std::vector<int32_t> sorted_roots(const std::vector<uint8_t>& front,
     return order;
 }
 
-// MPVO's Phase II (section 3.2) with MPVONC's roots: an iterative depth-first search from each
-// root in `roots`, then from each sink (has_front[c] == 0), then from any cell left (only in
-// cycles), in that order; a cell is emitted after every cell behind it. An edge to a cell
-// still on the stack closes a visibility cycle: it is ignored and recorded.
-DfsResult rooted_depth_first_order(const RelationGraph& g, const std::vector<int32_t>& roots,
-                                   const std::vector<uint8_t>& has_front, std::size_t keep_broken) {
-    const std::size_t n = g.num_cells();
-    DfsResult res;
-    res.order.reserve(n);
-    enum : uint8_t { fresh = 0, open = 1, done = 2 };
-    std::vector<uint8_t> state(n, fresh);
-    struct Frame {
-        int32_t cell;
-        int64_t pos;
-    };
-    std::vector<Frame> stack;
-    auto visit = [&](int32_t root) {
-        state[static_cast<std::size_t>(root)] = open;
-        stack.push_back({root, 0});
-        while (!stack.empty()) {
-            Frame& top = stack.back();
-            int32_t nb = g.next_behind(top.cell, top.pos);
-            if (nb < 0) {
-                state[static_cast<std::size_t>(top.cell)] = done;
-                res.order.push_back(top.cell);
-                stack.pop_back();
-            } else if (state[static_cast<std::size_t>(nb)] == fresh) {
-                state[static_cast<std::size_t>(nb)] = open;
-                stack.push_back({nb, 0});
-            } else if (state[static_cast<std::size_t>(nb)] == open) {
-                if (res.broken.size() < keep_broken)
-                    res.broken.push_back(g.relation_before(top.cell, top.pos));
-                ++res.broken_count;
-            }
-        }
-    };
-    for (int32_t r : roots)
-        if (state[static_cast<std::size_t>(r)] == fresh) ++res.sinks, visit(r);
-    for (std::size_t c = 0; c < n; ++c)
-        if (!has_front[c] && state[c] == fresh) ++res.sinks, visit(static_cast<int32_t>(c));
-    for (std::size_t c = 0; c < n; ++c)
-        if (state[c] == fresh) visit(static_cast<int32_t>(c));
-    res.stack_bytes = stack.capacity() * sizeof(Frame) + state.capacity();
-    VO_CHECK(res.order.size() == n);
-    return res;
-}
-
 } // namespace
 
 MpvoncSorter::MpvoncSorter(const Topology& topo)
@@ -134,7 +87,7 @@ SortResult MpvoncSorter::sort(const Camera& cam, const SortOptions& opt) const {
 
     PnGraph no_pn;
     RelationGraph graph(topo_, arrows, no_pn);
-    DfsResult dfs = rooted_depth_first_order(graph, roots, has_front, 64);
+    DfsResult dfs = depth_first_order(graph, has_front, 64, &roots);
     res.order = std::move(dfs.order);
     res.broken = std::move(dfs.broken);
     st.broken_relations = dfs.broken_count, st.sinks = dfs.sinks;

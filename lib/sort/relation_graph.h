@@ -55,12 +55,13 @@ struct DfsResult {
     std::size_t stack_bytes = 0;
 };
 
-// Phase IV (section 4.2): sink cells (has_front[c] == 0) in index order, then any cell left
-// (those only in cycles), each the root of an iterative depth-first search that emits a cell
-// after every cell behind it. An edge to a cell still on the stack closes a visibility cycle: it
-// is ignored (the order stays complete) and recorded.
+// Phase IV (section 4.2): the given roots first (MPVONC's exterior cells; none for SXMPVO), then
+// sink cells (has_front[c] == 0) in index order, then any cell left (those only in cycles),
+// each the root of an iterative depth-first search that emits a cell after every cell behind
+// it. An edge to a cell still on the stack closes a visibility cycle: it is ignored (the order
+// stays complete) and recorded. `sinks` counts the roots and sinks searched from.
 DfsResult depth_first_order(const RelationGraph& g, const std::vector<uint8_t>& has_front,
-                            std::size_t keep_broken);
+                            std::size_t keep_broken, const std::vector<int32_t>* roots = nullptr);
 
 // Strongly connected components with more than one cell (or a self-relation), and for up to
 // max_cycles of them a shortest witness cycle found by breadth-first search inside the

@@ -83,7 +83,7 @@ public:
     virtual SortResult sort(const Camera& cam, const SortOptions& opt) const = 0;
 };
 
-// "sxmpvo" (also "mpvo", "mpvonc", "centroid", "centroid-vtk", "power" once they exist).
+// "sxmpvo", "mpvo", "mpvonc", "centroid", "centroid-vtk", "power" (sorter_names()).
 std::unique_ptr<Sorter> make_sorter(const std::string& name, const Topology& topo);
 std::vector<std::string> sorter_names();
 
