@@ -78,7 +78,7 @@ void write_images(const VerifyResult& r, const std::string& dir) {
     write_image(r.reference, dir + "/oracle.png", bg);
     write_npy(r.rendered, dir + "/render.npy");
     write_npy(r.reference, dir + "/oracle.npy");
-    write_png_rgb8(difference_rgb8(r.rendered, r.reference, r.reference, 20.0), r.rendered.width, r.rendered.height,
+    write_png_rgb8(difference_rgb8(r.rendered, r.reference, r.reference), r.rendered.width, r.rendered.height,
                    dir + "/diff.png");
 }
 

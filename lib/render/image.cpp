@@ -121,14 +121,16 @@ std::vector<uint8_t> to_rgb8(const Image& img, const float background[3]) {
     return out;
 }
 
-std::vector<uint8_t> difference_rgb8(const Image& a, const Image& b, const Image& frame, double gain) {
+std::vector<uint8_t> difference_rgb8(const Image& a, const Image& b, const Image& frame) {
     std::vector<uint8_t> out(static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height) * 3);
+    const float black[3] = {0, 0, 0};
+    std::vector<uint8_t> dim = to_rgb8(frame, black);
     for (std::size_t p = 0; p < out.size() / 3; ++p) {
         double d = 0;
-        for (int ch = 0; ch < 4; ++ch) d = std::fmax(d, std::fabs(static_cast<double>(a.rgba[4 * p + static_cast<std::size_t>(ch)]) - b.rgba[4 * p + static_cast<std::size_t>(ch)]));
-        double dim = 0.25 * (frame.rgba[4 * p] + frame.rgba[4 * p + 1] + frame.rgba[4 * p + 2]) / 3.0;
-        double v = d > 0 ? std::fmin(1.0, 0.35 + gain * d) : dim;
-        for (int ch = 0; ch < 3; ++ch) out[3 * p + static_cast<std::size_t>(ch)] = static_cast<uint8_t>(std::lround(255.0 * v));
+        for (std::size_t ch = 0; ch < 4; ++ch)
+            d = std::fmax(d, std::fabs(static_cast<double>(a.rgba[4 * p + ch]) - static_cast<double>(b.rgba[4 * p + ch])));
+        for (std::size_t ch = 0; ch < 3; ++ch)
+            out[3 * p + ch] = d > 1e-5 ? 255 : (d > 0 ? 128 : static_cast<uint8_t>(dim[3 * p + ch] / 4));
     }
     return out;
 }

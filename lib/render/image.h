@@ -30,9 +30,9 @@ void write_pfm(const Image& img, const std::string& path);
 
 // 8-bit RGB of the image composited over a background colour (components in [0, 1]).
 std::vector<uint8_t> to_rgb8(const Image& img, const float background[3]);
-// |a - b| per pixel (max over channels) as a grey image in [0, 1] scaled by `gain`, with the
-// dimmed image `frame` underneath (the paper's Fig. 8c); RGB 8-bit.
-std::vector<uint8_t> difference_rgb8(const Image& a, const Image& b, const Image& frame, double gain);
+// The paper's Fig. 8c: white where |a - b| > 1e-5 in some channel, grey where the images differ
+// by less, and the image `frame` dimmed elsewhere as a frame of reference; RGB 8-bit.
+std::vector<uint8_t> difference_rgb8(const Image& a, const Image& b, const Image& frame);
 
 struct ImageError {
     double max_abs = 0;       // max over pixels and channels of |a - b|
