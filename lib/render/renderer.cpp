@@ -163,22 +163,36 @@ void BandRenderer::segment(int32_t, int i, int j, double t_in, double s_in, doub
 }
 
 // Cells around the eye (no front-facing triangle): each exit pairs with the eye at t = 0; the
-// entry scalar comes from the entering plane behind the eye (the largest t among the planes
-// the line enters through), as the oracle does.
+// entry scalar comes from the triangle the line enters through behind the eye: the one the
+// reversed ray (eye, -d) crosses, decided exactly (its three edge signs agree with the cone's
+// orientation, zeros allowed; the first such triangle in the cell's list), as the oracle does.
 void BandRenderer::eye_segments(int32_t cell, const std::vector<std::pair<int, int>>& exits) {
+    const Vec3& eye = grid_.camera().eye();
     for (auto [i, j] : exits) {
         ++stats_.eye_segments;
         Ray r = grid_.ray(i, j);
-        double best_t = -1e300, best_s = 0;
+        Vec3 back = -r.dir;
+        const CellTri* entry = nullptr;
         for (const CellTri& t : tris_) {
-            Vec3 n = cross(t.v[1] - t.v[0], t.v[2] - t.v[0]);
-            if (!(dot(n, r.dir) < 0)) continue;  // the line enters through this plane
-            RayHit h = hit(t, i, j);
-            if (h.t > best_t) best_t = h.t, best_s = h.s;
+            Sign cone = -orient3d(t.v[0], t.v[1], t.v[2], eye, ctx_);  // sign det(a-e, b-e, c-e)
+            if (cone == Sign::zero) continue;
+            bool in = true;
+            for (int k = 0; k < 3 && in; ++k) {
+                Sign e = ray_side(t.v[k], t.v[(k + 1) % 3], eye, back, ctx_);
+                in = e == Sign::zero || e == cone;
+            }
+            if (in) {
+                entry = &t;
+                break;
+            }
         }
         std::size_t p = acc_.px(i, j);
         double t_out = acc_.exit_t[p], s_out = acc_.exit_s[p];
-        double s_in = best_t > -1e300 ? eye_scalar(best_t, best_s, t_out, s_out) : s_out;
+        double s_in = s_out;
+        if (entry) {
+            RayHit h = hit(*entry, i, j);
+            s_in = eye_scalar(h.t, h.s, t_out, s_out);
+        }
         segment(cell, i, j, 0.0, s_in, t_out, s_out);
     }
 }
