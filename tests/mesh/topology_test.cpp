@@ -4,7 +4,10 @@
 #include <set>
 
 #include "core/error.h"
+#include "mesh/io/mesh_io.h"
 #include "mesh/topology.h"
+
+#include <filesystem>
 
 using namespace vo;
 
@@ -243,4 +246,20 @@ TEST(Topology, WarpedHexesAreCountedNonConvex) {
     t.validate();
     EXPECT_EQ(t.report().interior_faces, 1);
     EXPECT_EQ(t.report().nonconvex_cells, 1);
+}
+
+// spx: the exterior-face count of Topology equals an independent count (sorted vertex ids used
+// by exactly one non-degenerate cell), and the degenerate tet of the file is found.
+TEST(Topology, SpxExteriorFacesMatchAnIndependentCount) {
+    std::string path = std::string(VISORDER_SHARED_DATA) + "/spx.inp";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent";
+    Mesh m = read_mesh(path);
+    Topology t(m);
+    t.validate();
+    EXPECT_EQ(t.report().cells, 12936);
+    EXPECT_EQ(t.report().degenerate, 1);
+    EXPECT_EQ(t.report().first_degenerate, std::vector<int64_t>{0});
+    EXPECT_GT(t.report().reoriented, 0);
+    EXPECT_EQ(t.report().exterior_faces, count_exterior_faces(m, t));
+    EXPECT_EQ(t.report().exterior_faces + 2 * t.report().interior_faces, 4 * (12936 - 1));
 }
