@@ -1,0 +1,233 @@
+#include "families/nonconvex/nonconvex.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "families/build.h"
+#include "families/detmath.h"
+#include "families/rng.h"
+#include "families/tetgen/tetgen_run.h"
+#include "predicates/predicates.h"
+
+namespace vo::families {
+
+namespace {
+
+constexpr const char* kName = "nonconvex";
+using Mesher = NonconvexParams::Mesher;
+
+const char* kShapes[] = {"torus", "tube", "blob", "shells"};
+const char* kMeshers[] = {"delaunay", "plc", "quality"};
+
+std::vector<ParamSpec> nonconvex_specs() {
+    using T = ParamType;
+    return {
+        {"shape", T::choice, "blob",
+         "torus, tube (bent), blob (star-shaped with deep valleys) or shells (cavity and core)", 0,
+         0, false, {"torus", "tube", "blob", "shells"}},
+        {"mesher", T::choice, "delaunay",
+         "delaunay (carved Delaunay of points: acyclic), plc (TetGen p) or quality (TetGen pq)", 0,
+         0, false, {"delaunay", "plc", "quality"}},
+        {"resolution", T::integer, "8", "surface grid resolution (about 2 r^2 triangles)", 4, 64,
+         false, {}},
+        {"points", T::integer, "150", "delaunay: random points inside the surfaces", 0, 100000,
+         false, {}},
+        {"ratio", T::real, "2", "quality: TetGen's radius-edge ratio bound", 1.2, 4, false, {}},
+    };
+}
+
+ParamValues to_values(const NonconvexParams& p) {
+    ParamValues v;
+    v.set_choice("shape", kShapes[static_cast<int>(p.shape)]);
+    v.set_choice("mesher", kMeshers[static_cast<int>(p.mesher)]);
+    v.set_integer("resolution", p.resolution), v.set_integer("points", p.points);
+    v.set_real("ratio", p.ratio);
+    return v;
+}
+
+template <typename E>
+E index_of(const char* const* names, int n, const std::string& s) {
+    for (int i = 0; i < n; ++i)
+        if (s == names[i]) return static_cast<E>(i);
+    VO_CHECK_MSG(false, s.c_str());
+    return static_cast<E>(0);
+}
+
+NonconvexParams from_values(const ParamValues& v, uint64_t seed) {
+    NonconvexParams p;
+    p.shape = index_of<SurfaceShape>(kShapes, 4, v.choice("shape"));
+    p.mesher = index_of<Mesher>(kMeshers, 3, v.choice("mesher"));
+    p.resolution = static_cast<int>(v.integer("resolution"));
+    p.points = static_cast<int>(v.integer("points"));
+    p.ratio = v.real("ratio");
+    p.seed = seed;
+    return p;
+}
+
+Bounds3 bounds_of(const SurfaceSet& s) {
+    Bounds3 b;
+    for (const Surface& f : s.surfaces)
+        for (const Vec3& q : f.points) b.extend(q);
+    return b;
+}
+
+// The delaunay mesher's points: jittered surface vertices, then random points inside.
+std::vector<Vec3> delaunay_points(const NonconvexParams& p, const SurfaceSet& set) {
+    Rng rng(p.seed, 61);
+    const Bounds3 box = bounds_of(set);
+    const double eps = 1e-4 * box.diagonal();
+    std::vector<Vec3> pts;
+    for (const Surface& f : set.surfaces)
+        for (const Vec3& q : f.points) {
+            double dx = rng.uniform(-eps, eps), dy = rng.uniform(-eps, eps),
+                   dz = rng.uniform(-eps, eps);
+            pts.push_back(q + Vec3{dx, dy, dz});
+        }
+    int64_t accepted = 0, tries = 0;
+    while (accepted < p.points && tries++ < 64 * int64_t(p.points) + 1000) {
+        Vec3 q{rng.uniform(box.lo.x, box.hi.x), rng.uniform(box.lo.y, box.hi.y),
+               rng.uniform(box.lo.z, box.hi.z)};
+        if (inside_surfaces(set, q) == 1) pts.push_back(q), ++accepted;
+    }
+    return pts;
+}
+
+TetgenInput plc_input(const SurfaceSet& set) {
+    TetgenInput in;
+    for (const Surface& f : set.surfaces) {
+        const int32_t base = static_cast<int32_t>(in.points.size());
+        in.points.insert(in.points.end(), f.points.begin(), f.points.end());
+        for (const auto& t : f.tris) in.facets.push_back({base + t[0], base + t[1], base + t[2]});
+    }
+    in.holes = set.holes;
+    return in;
+}
+
+// The mesh of the kept tetrahedra and the points they use.
+Mesh assemble(const TetgenOutput& out, const std::vector<uint8_t>& keep, uint64_t seed,
+              const Limits& limits) {
+    std::vector<int32_t> id(out.points.size(), -1);
+    uint64_t cells = 0;
+    for (std::size_t t = 0; t < out.tets.size(); ++t)
+        if (keep[t]) ++cells;
+    check_mesh_size(kName, out.points.size(), cells, 4 * cells, limits);
+    Rng rng(seed, 62);
+    double a = rng.uniform(0.5, 1.5), b = rng.uniform(0.5, 1.5), phase = rng.uniform(0, 2 * kPi);
+    Mesh m;
+    reserve_mesh(m, out.points.size(), cells, 4 * cells);
+    for (std::size_t t = 0; t < out.tets.size(); ++t) {
+        if (!keep[t]) continue;
+        int32_t v[4];
+        for (int k = 0; k < 4; ++k) {
+            int32_t& slot = id[out.tets[t][k]];
+            if (slot < 0) {
+                const Vec3& q = out.points[out.tets[t][k]];
+                m.points.push_back(q);
+                m.point_scalars.push_back(0.5 + 0.4 * det_sin(a * q.x + b * q.y + q.z + phase));
+                slot = static_cast<int32_t>(m.points.size() - 1);
+            }
+            v[k] = slot;
+        }
+        push_tet(m, v[0], v[1], v[2], v[3]);
+    }
+    return m;
+}
+
+Mesh make_from_values(const ParamValues& v, uint64_t seed, const Limits& limits) {
+    return make_nonconvex(from_values(v, seed), limits);
+}
+
+GroundTruth nonconvex_truth(const ParamValues& v, uint64_t, const Mesh&) {
+    if (v.choice("mesher") != "delaunay") return {};
+    return {Acyclicity::acyclic,
+            "a subset of TetGen's Delaunay tetrahedralization of points in general position "
+            "(jittered): every tetrahedron's circumsphere is empty of all the points",
+            {}, {}, {}};
+}
+
+}  // namespace
+
+int inside_surfaces(const SurfaceSet& s, const Vec3& q) {
+    ExactContext ctx;
+    int crossings = 0;
+    const Vec2 Q{q.y, q.z};
+    for (const Surface& f : s.surfaces)
+        for (const auto& t : f.tris) {
+            const Vec3 &a = f.points[t[0]], &b = f.points[t[1]], &c = f.points[t[2]];
+            if (q.y < std::min({a.y, b.y, c.y}) || q.y > std::max({a.y, b.y, c.y}) ||
+                q.z < std::min({a.z, b.z, c.z}) || q.z > std::max({a.z, b.z, c.z}))
+                continue;
+            const Vec2 A{a.y, a.z}, B{b.y, b.z}, C{c.y, c.z};
+            int n = to_int(orient2d(A, B, C, ctx));
+            int e[3] = {to_int(orient2d(A, B, Q, ctx)), to_int(orient2d(B, C, Q, ctx)),
+                        to_int(orient2d(C, A, Q, ctx))};
+            if (n == 0) {  // edge-on to the ray: undecided only when q's line meets it
+                if (e[0] == 0 || e[1] == 0 || e[2] == 0) return 0;
+                continue;
+            }
+            bool outside = e[0] == -n || e[1] == -n || e[2] == -n;
+            if (outside) continue;
+            bool on_edge = e[0] == 0 || e[1] == 0 || e[2] == 0;
+            int o = to_int(orient3d(a, b, c, q, ctx));  // the plane is hit at t > 0 iff o = -n
+            if (o == 0) return 0;
+            if (o == n) continue;
+            if (on_edge) return 0;
+            ++crossings;
+        }
+    return crossings % 2 ? 1 : -1;
+}
+
+Mesh make_nonconvex(const NonconvexParams& p, const Limits& limits) {
+    check_params(kName, nonconvex_specs(), to_values(p));
+    SurfaceSet set = make_surfaces(p.shape, p.resolution, p.seed);
+    TetgenOutput out;
+    std::vector<uint8_t> keep;
+    if (p.mesher == Mesher::delaunay) {
+        TetgenInput in;
+        in.points = delaunay_points(p, set);
+        check_mesh_size(kName, in.points.size(), 8 * in.points.size(), 32 * in.points.size(),
+                        limits);
+        out = run_tetgen(kName, in, "", limits.max_points);
+        for (const auto& t : out.tets) {
+            Vec3 g = 0.25 * (out.points[t[0]] + out.points[t[1]] + out.points[t[2]] +
+                             out.points[t[3]]);
+            keep.push_back(inside_surfaces(set, g) == 1);
+        }
+    } else {
+        std::string sw = p.mesher == Mesher::plc ? "p" : "pq" + format_number(p.ratio);
+        out = run_tetgen(kName, plc_input(set), sw, limits.max_points);
+        keep.assign(out.tets.size(), 1);
+    }
+    if (out.zero_volume > 0)
+        throw UsageError("gen nonconvex: TetGen returned " + std::to_string(out.zero_volume) +
+                         " zero-volume tetrahedra; try another seed");
+    Mesh m = assemble(out, keep, p.seed, limits);
+    if (m.num_cells() == 0)
+        throw UsageError("gen nonconvex: no tetrahedron lies inside the surface; add points");
+    finish_mesh(m, kName, p.seed, "generated: smooth function of the position");
+    return m;
+}
+
+FamilyInfo nonconvex_family() {
+    FamilyInfo f{kName,
+                 "tori, bent tubes, lobed blobs, nested shells (OpenMesh) meshed by TetGen",
+                 "A random closed surface built with OpenMesh: a torus with a wavy tube, a tube "
+                 "bent along 200..300 degrees of a rising arc with flat caps, a star-shaped blob "
+                 "of narrow lobes with deep valleys between them, or nested shells (a blob, a "
+                 "cavity inside it, and a core inside the cavity). mesher=delaunay: TetGen's "
+                 "Delaunay tetrahedralization of the jittered surface vertices and `points` random "
+                 "inner points (no PLC), carved by dropping the tetrahedra whose centroid is not "
+                 "inside the surfaces (exact ray parity): a subset of a Delaunay "
+                 "tetrahedralization, hence acyclic from every view. mesher=plc: TetGen's "
+                 "constrained Delaunay tetrahedralization of the surfaces ('p'); mesher=quality: "
+                 "with quality refinement ('pq' ratio). The scalar is a smooth function of the "
+                 "position in [0.1, 0.9].",
+                 "the surface's shape parameters, the jitter and the inner points",
+                 nonconvex_specs(),
+                 &make_from_values};
+    f.truth = &nonconvex_truth;
+    f.truth_doc = "acyclic from every view with mesher=delaunay, unknown otherwise";
+    return f;
+}
+
+}  // namespace vo::families
