@@ -70,13 +70,6 @@ GroundTruth cyclic_truth(const ParamValues& v, uint64_t seed, const Mesh& mesh) 
     return sticks_ring_truth(p.sticks, mesh.bounds(), p.variant == Variant::ring);
 }
 
-// The largest power of two not above x > 0.
-double power_of_two_below(double x) {
-    int e = 0;
-    std::frexp(x, &e);
-    return std::ldexp(1.0, e - 1);
-}
-
 }  // namespace
 
 double sticks_crossing_radius(const SticksParams& p) {
@@ -95,15 +88,15 @@ GroundTruth sticks_ring_truth(const SticksParams& p, const Bounds3& box, bool ri
     t.reason = "each stick passes above the next one around the ring near a corner; seen along "
                "+-z every stick occludes the next, a cycle of " + std::to_string(p.count) +
                " cells";
-    double pixel = power_of_two_below(sticks_crossing_radius(p));
+    double pixel = sticks_crossing_radius(p);  // every point is within pixel / sqrt 2 of a centre
     for (int sign : {-1, 1}) {
         try {
-            View v = lattice_view(box, 2, sign, pixel, 0.5);
+            View v = axis_view(box, 2, sign, pixel);
             t.cyclic_views.push_back(
                 {sign < 0 ? "ring-from-above" : "ring-from-below",
                  "orthographic along " + std::string(sign < 0 ? "-z" : "+z") +
                      " with pixel spacing " + format_number(pixel) +
-                     " (at most the crossing radius): some pixel ray meets both sticks at every "
+                     " (the crossing radius): some pixel ray meets both sticks at every "
                      "crossing, so no order is image-space correct",
                  v});
         } catch (const UsageError&) {

@@ -31,10 +31,11 @@ Mesh make_cyclic(const CyclicParams& p, const Limits& limits = default_limits())
 double sticks_crossing_radius(const SticksParams& p);
 
 // The ground truth of a ring of sticks inside a mesh with bounding box `box`:
-// cyclic_views are orthographic lattice views (views.h) along -z and +z whose pixel spacing is a
-// power of two at most the crossing radius, so some pixel ray runs through each crossing disc,
-// through the interiors of both sticks: stick i occludes stick i + 1 for every i, a cycle. Empty
-// when such a view would need more than 8192 pixels per side.
+// cyclic_views are orthographic views exactly along -z and +z (views.h axis_view) whose pixel
+// spacing is the crossing radius r, so every point of the plane is within r / sqrt 2 of a pixel
+// centre and some pixel ray runs through each crossing disc, through the interiors of both sticks:
+// stick i occludes stick i + 1 for every i, a cycle. Empty when such a view would need more than
+// 8192 pixels per side.
 // acyclic_views (ring alone, thickness and width at most 0.5): perspective views from the ring's
 // centre (the origin) along +-x and +-y. Near each corner the upper stick lies above z = 0 and
 // the lower one below it (checked by the tests with the sorter), so no ray from a point of the

@@ -33,7 +33,7 @@ Vec3 unit_axis(int axis, double s) {
     return e;
 }
 
-int power_of_two_at_least(double n) {
+int power_of_two_at_least(int n) {
     int side = 1;
     while (side < n && side < kMaxLatticeSide * 2) side *= 2;
     return side;
@@ -46,29 +46,32 @@ double lattice_eye(double centre, double pixel, double phase) {
 
 }  // namespace
 
-View lattice_view(const Bounds3& box, int axis, int sign, double pixel, double phase,
-                  int margin) {
-    if (!is_power_of_two(pixel))
-        throw UsageError("lattice view: pixel " + format_number(pixel) +
-                         " is not a power of two");
+namespace {
+
+// The frame of an orthographic view along sign e_axis: image right and up axes, and the view
+// with everything but the eye's image coordinates and the size set.
+struct AxisFrame {
+    int ra, ua;  // the image's right and up axes
+};
+
+AxisFrame axis_frame(int axis, int sign) {
     if (axis < 0 || axis > 2 || (sign != 1 && sign != -1))
-        throw UsageError("lattice view: axis must be 0..2 and sign +-1");
+        throw UsageError("axis view: axis must be 0..2 and sign +-1");
+    return {axis == 2 ? 0 : (axis == 0 ? 1 : 0), axis == 2 ? 1 : 2};
+}
+
+View axis_view_with(const Bounds3& box, int axis, int sign, double pixel, int width, int height,
+                    Vec3 eye) {
+    if (width > kMaxLatticeSide || height > kMaxLatticeSide)
+        throw UsageError("axis view: pixel " + format_number(pixel) +
+                         " needs more than 8192 pixels per side for this box");
     View v;
     v.projection = Projection::orthographic;
     v.up = axis == 2 ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
-    const int ra = axis == 2 ? 0 : (axis == 0 ? 1 : 0);  // the image's right axis
-    const int ua = axis == 2 ? 1 : 2;                     // the image's up axis
-    Vec3 ext = box.extent(), c = box.center();
-    v.width = power_of_two_at_least(ext[ra] / pixel + 2 * margin + 1);
-    v.height = power_of_two_at_least(ext[ua] / pixel + 2 * margin + 1);
-    if (v.width > kMaxLatticeSide || v.height > kMaxLatticeSide)
-        throw UsageError("lattice view: pixel " + format_number(pixel) +
-                         " needs more than 8192 pixels per side for this box");
-    v.ortho_height = v.height * pixel;
-    Vec3 eye = c;
-    eye[ra] = lattice_eye(c[ra], pixel, phase);
-    eye[ua] = lattice_eye(c[ua], pixel, phase);
-    double depth = nearest_power_of_two(std::max(1.0, 2 * max_abs(ext) + max_abs(c)));
+    v.width = width, v.height = height;
+    v.ortho_height = height * pixel;
+    Vec3 ext = box.extent();
+    double depth = nearest_power_of_two(std::max(1.0, 2 * max_abs(ext) + max_abs(box.center())));
     eye[axis] = sign > 0 ? box.lo[axis] - depth : box.hi[axis] + depth;
     Vec3 target = eye;
     target[axis] = eye[axis] + sign * depth;
@@ -77,6 +80,37 @@ View lattice_view(const Bounds3& box, int axis, int sign, double pixel, double p
     Camera cam(v);
     VO_CHECK(cam.forward() == unit_axis(axis, sign));
     return v;
+}
+
+int pixels_across(double extent, double pixel, int margin) {
+    double n = std::ceil(extent / pixel) + 2.0 * margin + 1;
+    return n > 2.0 * kMaxLatticeSide ? 2 * kMaxLatticeSide : static_cast<int>(n);
+}
+
+}  // namespace
+
+View axis_view(const Bounds3& box, int axis, int sign, double pixel, int margin) {
+    if (!(pixel > 0) || !std::isfinite(pixel))
+        throw UsageError("axis view: pixel must be positive");
+    AxisFrame fr = axis_frame(axis, sign);
+    Vec3 ext = box.extent();
+    return axis_view_with(box, axis, sign, pixel, pixels_across(ext[fr.ra], pixel, margin),
+                          pixels_across(ext[fr.ua], pixel, margin), box.center());
+}
+
+View lattice_view(const Bounds3& box, int axis, int sign, double pixel, double phase,
+                  int margin) {
+    if (!is_power_of_two(pixel))
+        throw UsageError("lattice view: pixel " + format_number(pixel) +
+                         " is not a power of two");
+    AxisFrame fr = axis_frame(axis, sign);
+    Vec3 ext = box.extent(), c = box.center();
+    int w = power_of_two_at_least(pixels_across(ext[fr.ra], pixel, margin));
+    int h = power_of_two_at_least(pixels_across(ext[fr.ua], pixel, margin));
+    Vec3 eye = c;
+    eye[fr.ra] = lattice_eye(c[fr.ra], pixel, phase);
+    eye[fr.ua] = lattice_eye(c[fr.ua], pixel, phase);
+    return axis_view_with(box, axis, sign, pixel, w, h, eye);
 }
 
 namespace {

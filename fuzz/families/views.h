@@ -35,6 +35,13 @@ double framed_pixel_size(const Bounds3& box, Vec3 dir, int width, int height, Pr
 View lattice_view(const Bounds3& box, int axis, int sign, double pixel, double phase,
                   int margin = 2);
 
+// Orthographic view along sign * e_axis covering `box` (plus `margin` pixels), with pixel
+// spacing `pixel` (any positive value; ortho_height = height * pixel, rounded once) and the
+// smallest width and height that cover. Exact: f = sign e_axis and the right and up vectors are
+// unit axes, so every pixel ray is exactly parallel to the axis. Throws UsageError beyond 8192
+// pixels per side.
+View axis_view(const Bounds3& box, int axis, int sign, double pixel, int margin = 2);
+
 // A perspective view whose eye lies exactly on the plane of a triangular face of some cell (the
 // search starts at `start_cell` and wraps around), outside that triangle, looking at the
 // triangle's centroid: from it the face is exactly edge-on (orient3d(a, b, c, eye) = 0, checked).
