@@ -173,7 +173,11 @@ TEST(Registry, HelpListsEveryParameterWithDefaultAndRange) {
     }
     std::string all = families_overview();
     for (const std::string& n : family_names()) EXPECT_NE(all.find(n), std::string::npos);
-    EXPECT_EQ(family_names().size(), 4u);
+#if defined(VISORDER_HAVE_TETGEN) && defined(VISORDER_HAVE_OPENMESH)
+    EXPECT_EQ(family_names().size(), 10u);
+#else
+    EXPECT_EQ(family_names().size(), 9u);
+#endif
 }
 
 TEST(Registry, GenerateMatchesTypedEntryPoint) {
