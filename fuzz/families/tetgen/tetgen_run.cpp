@@ -2,6 +2,8 @@
 
 #include <tetgen.h>
 
+#include <algorithm>
+
 #include "core/check.h"
 #include "core/error.h"
 #include "predicates/predicates.h"
@@ -52,8 +54,53 @@ std::string failure_text(int code) {
     }
 }
 
+[[noreturn]] void bad_input(const std::string& family, const std::string& what) {
+    throw UsageError("gen " + family + ": TetGen input: " + what);
+}
+
+// Four points not in one plane (exact), or false.
+bool spans_space(const std::vector<Vec3>& p) {
+    ExactContext ctx;
+    std::size_t b = 1;
+    while (b < p.size() && p[b] == p[0]) ++b;
+    for (std::size_t c = b + 1; c < p.size(); ++c)
+        for (std::size_t d = c + 1; d < p.size(); ++d)
+            if (orient3d(p[0], p[b], p[c], p[d], ctx) != Sign::zero) return true;
+    return false;
+}
+
+// TetGen 1.5 asserts or crashes (instead of throwing) on degenerate input: too few points, a
+// flat bounding box, all points in a plane, bad facet indices. Refuse those first. It also
+// crashes on self-intersecting surfaces, which callers must not pass.
+void check_input(const std::string& family, const TetgenInput& in) {
+    if (in.points.size() < 4) bad_input(family, "fewer than 4 points");
+    Bounds3 box;
+    for (const Vec3& q : in.points) {
+        if (!is_finite(q)) bad_input(family, "a non-finite point");
+        box.extend(q);
+    }
+    Vec3 e = box.extent();
+    if (!(e.x > 0 && e.y > 0 && e.z > 0)) bad_input(family, "a flat bounding box");
+    std::vector<Vec3> sorted = in.points;
+    std::sort(sorted.begin(), sorted.end(), [](const Vec3& a, const Vec3& b) {
+        return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
+    });
+    for (std::size_t i = 1; i < sorted.size(); ++i)
+        if (sorted[i] == sorted[i - 1]) bad_input(family, "duplicate points");
+    if (in.facets.empty() && !spans_space(in.points)) bad_input(family, "all points in a plane");
+    for (const auto& f : in.facets) {
+        if (f.size() < 3) bad_input(family, "a facet with fewer than 3 vertices");
+        for (int32_t id : f)
+            if (id < 0 || static_cast<std::size_t>(id) >= in.points.size())
+                bad_input(family, "a facet refers to point " + std::to_string(id));
+    }
+}
+
 TetgenOutput collect(const std::string& family, const TetgenInput& in, tetgenio& out,
                      uint64_t max_points) {
+    if (out.numberofpoints == 0 || out.numberoftetrahedra == 0)
+        throw UsageError("gen " + family +
+                         ": TetGen made no tetrahedra (is the surface closed?)");
     if (static_cast<uint64_t>(out.numberofpoints) > max_points)
         throw ResourceError("gen " + family + ": TetGen made " +
                             std::to_string(out.numberofpoints) + " points, more than the limit " +
@@ -83,6 +130,7 @@ TetgenOutput collect(const std::string& family, const TetgenInput& in, tetgenio&
 
 TetgenOutput run_tetgen(const std::string& family, const TetgenInput& in,
                         const std::string& switches, uint64_t max_points) {
+    check_input(family, in);
     tetgenio tin, tout;
     tin.firstnumber = 0;
     fill_points(tin, in.points);

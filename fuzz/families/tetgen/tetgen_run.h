@@ -27,9 +27,13 @@ struct TetgenOutput {
 
 // Runs TetGen with `switches` ("Qz" is always added: quiet, zero-based). Deterministic (TetGen
 // seeds its own generator). Throws ResourceError for TetGen's out-of-memory and for outputs
-// beyond max_points, UsageError("gen FAMILY: TetGen failed: ...") for its other failures
-// (self-intersecting input, tiny features, internal errors), and checks that the input points
-// come back first, unchanged.
+// beyond max_points, UsageError("gen FAMILY: TetGen failed (...)") for its other reported
+// failures (tiny features, internal errors), and checks that the input points come back first,
+// unchanged. TetGen 1.5 asserts or crashes instead of reporting some bad inputs, so they are
+// refused first with UsageError("gen FAMILY: TetGen input: ..."): fewer than 4 points,
+// non-finite or duplicate points, a flat bounding box, a point set in one plane, facets with
+// bad indices; an output without tetrahedra (an open surface) is refused after. Self-
+// intersecting surfaces crash it too: callers must pass disjoint, non-intersecting surfaces.
 TetgenOutput run_tetgen(const std::string& family, const TetgenInput& in,
                         const std::string& switches, uint64_t max_points);
 
