@@ -85,7 +85,8 @@ void fix_orientation(Mesh& m, std::size_t first_cell) {
     }
 }
 
-void make_grid_shape(const StiffParams& p, Rng& rng, Mesh& m) {
+void make_grid_shape(const StiffParams& p, Rng& rng, Mesh& m, StiffLayout& l) {
+    l.part_first_cell.push_back(0);
     const double thin = nearest_power_of_two(p.thin);
     RectGrid g;
     for (std::vector<double>* axis : {&g.x, &g.y, &g.z}) {
@@ -120,7 +121,7 @@ AxisMap random_axis_map(Rng& rng) {
     return a;
 }
 
-void make_sliver_shape(const StiffParams& p, Rng& rng, Mesh& m) {
+void make_sliver_shape(const StiffParams& p, Rng& rng, Mesh& m, StiffLayout& l) {
     const double h = sliver_height(p.angle);
     for (int k = 0; k < p.count; ++k) {
         const double lo = 1 + 0.25 * static_cast<double>(rng.range(0, 4));  // L in [1, 2]
@@ -135,6 +136,7 @@ void make_sliver_shape(const StiffParams& p, Rng& rng, Mesh& m) {
         for (int i = 0; i < 6; ++i)
             push_point(m, map(local[i]) - box.lo + slot, i < 4 ? 0.2 + 0.6 * (i % 2) : 0.5);
         const std::size_t first = m.num_cells();
+        l.part_first_cell.push_back(static_cast<int64_t>(first));
         const int a = base, b = base + 1, c = base + 2, d = base + 3, e = base + 4, f = base + 5;
         push_tet(m, a, b, c, d);  // the sliver
         push_tet(m, e, a, b, c), push_tet(m, e, a, b, d);  // caps on its faces through ab
@@ -144,13 +146,15 @@ void make_sliver_shape(const StiffParams& p, Rng& rng, Mesh& m) {
 }
 
 // Pair k in the slot y in [2k, 2k + 1]: two blocks sheared by z += s x.
-void make_coplanar_shape(const StiffParams& p, Rng& rng, Mesh& m) {
+void make_coplanar_shape(const StiffParams& p, Rng& rng, Mesh& m, StiffLayout& l) {
     const double delta = std::ldexp(static_cast<double>(p.ulps), -52);
     for (int k = 0; k < p.count; ++k) {
         int kexp = static_cast<int>(rng.range(1, 30));
         double s = kexp == 30 ? 0.0 : std::ldexp(1.0, -kexp);
+        l.shears.push_back(s);
         const double y0 = 2.0 * k;
         for (int block = 0; block < 2; ++block) {
+            l.part_first_cell.push_back(static_cast<int64_t>(m.num_cells()));
             int n = 1 << rng.range(0, 2);
             RectGrid g;
             for (int i = 0; i <= n; ++i) g.x.push_back(double(i) / n), g.y.push_back(double(i) / n);
@@ -167,7 +171,7 @@ void make_coplanar_shape(const StiffParams& p, Rng& rng, Mesh& m) {
     }
 }
 
-void make_tiny_shape(const StiffParams& p, Rng& rng, Mesh& m) {
+void make_tiny_shape(const StiffParams& p, Rng& rng, Mesh& m, StiffLayout& l) {
     const double px = nearest_power_of_two(p.pixel);
     ExactContext ctx;
     for (int t = 0; t < p.count; ++t) {
@@ -186,9 +190,11 @@ void make_tiny_shape(const StiffParams& p, Rng& rng, Mesh& m) {
         const int32_t base = static_cast<int32_t>(m.points.size());
         for (const Vec3& v : q) push_point(m, v, 0.9);
         const std::size_t first = m.num_cells();
+        l.part_first_cell.push_back(static_cast<int64_t>(first));
         push_tet(m, base, base + 1, base + 2, base + 3);
         fix_orientation(m, first);
     }
+    l.part_first_cell.push_back(static_cast<int64_t>(m.num_cells()));
     RectGrid g;  // ordinary cells, 2 pixels wide, left of the plane x = -pixel
     for (int i = 0; i <= 4; ++i) g.x.push_back((2.0 * i - 10) * px), g.y.push_back(2.0 * i * px);
     g.z = {0, 2 * px};
@@ -270,7 +276,7 @@ View stiff_tiny_view(const StiffParams& p) {
     return lattice_view(m.bounds(), 2, -1, px, 0.5);
 }
 
-Mesh make_stiff(const StiffParams& p, const Limits& limits) {
+Mesh make_stiff(const StiffParams& p, const Limits& limits, StiffLayout* layout) {
     check_params(kName, stiff_specs(), to_values(p));
     uint64_t cells = p.shape == Shape::grid ? 6ull * p.n * p.n * p.n
                      : p.shape == Shape::coplanar ? 2ull * 6 * 16 * 2 * p.count
@@ -278,12 +284,15 @@ Mesh make_stiff(const StiffParams& p, const Limits& limits) {
     check_mesh_size(kName, 4 * cells, cells, 4 * cells, limits);
     Rng rng(p.seed, 50);
     Mesh m;
+    StiffLayout l;
     switch (p.shape) {
-    case Shape::grid: make_grid_shape(p, rng, m); break;
-    case Shape::sliver: make_sliver_shape(p, rng, m); break;
-    case Shape::coplanar: make_coplanar_shape(p, rng, m); break;
-    case Shape::tiny: make_tiny_shape(p, rng, m); break;
+    case Shape::grid: make_grid_shape(p, rng, m, l); break;
+    case Shape::sliver: make_sliver_shape(p, rng, m, l); break;
+    case Shape::coplanar: make_coplanar_shape(p, rng, m, l); break;
+    case Shape::tiny: make_tiny_shape(p, rng, m, l); break;
     }
+    l.part_first_cell.push_back(static_cast<int64_t>(m.num_cells()));
+    if (layout) *layout = l;
     transform(p, m);
     finish_mesh(m, kName, p.seed, "generated: simple functions of the position per part");
     return m;

@@ -2,6 +2,7 @@
 // `stiff`: numerically stiff and extreme meshes (slivers, needles, huge and tiny scales, offsets,
 // near-coplanar faces one ulp apart, cells smaller than a pixel), all acyclic by construction.
 #include <cstdint>
+#include <vector>
 
 #include "core/limits.h"
 #include "families/registry.h"
@@ -41,9 +42,18 @@ struct StiffParams {
     uint64_t seed = 0;
 };
 
+// How a stiff mesh was built: the cells of each part (a bipyramid, a coplanar block, a tiny
+// cell, the grid, the tiny shape's block) and, for coplanar, each pair's shear s (z += s x,
+// before scale and offset).
+struct StiffLayout {
+    std::vector<int64_t> part_first_cell;  // part k has cells [first[k], first[k + 1])
+    std::vector<double> shears;
+};
+
 // Deterministic. Throws UsageError for bad parameters (also a scale and offset that would round
 // coordinates), ResourceError beyond `limits`.
-Mesh make_stiff(const StiffParams& p, const Limits& limits = default_limits());
+Mesh make_stiff(const StiffParams& p, const Limits& limits = default_limits(),
+                StiffLayout* layout = nullptr);
 
 // The sliver height h for an angle in degrees (a multiple of 2^-32), and the smallest dihedral
 // angle (degrees) of that sliver, atan(2 h sqrt(1 + h^2)) (approximate: libm).
