@@ -12,6 +12,8 @@ std::string FamilyCase::label() const {
     return s;
 }
 
+void PrintTo(const FamilyCase& c, std::ostream* os) { *os << c.label(); }
+
 std::vector<FamilyCase> small_family_cases() {
     std::vector<FamilyCase> c = {
         {"carved", {{"nx", "4"}, {"ny", "3"}, {"nz", "3"}}},

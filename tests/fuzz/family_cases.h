@@ -3,6 +3,7 @@
 // nonconvex) for the tests, the fingerprint of a mesh's arrays, and a Topology check.
 #include <cstdint>
 #include <map>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@ struct FamilyCase {
     std::map<std::string, std::string> params;
     std::string label() const;
 };
+// For GoogleTest's messages: the label.
+void PrintTo(const FamilyCase& c, std::ostream* os);
 
 // Every variant of the new families at a small size (TetGen / OpenMesh ones when built).
 std::vector<FamilyCase> small_family_cases();
