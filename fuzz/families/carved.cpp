@@ -1,11 +1,11 @@
 #include "families/carved.h"
 
-#include <cmath>
-
 #include "core/error.h"
 #include "families/build.h"
 #include "families/detmath.h"
 #include "families/rng.h"
+
+#include <cmath>
 
 namespace vo::families {
 
@@ -20,15 +20,37 @@ std::vector<ParamSpec> carved_specs() {
         {"nx", T::integer, "6", "boxes across x", 1, 256, false, {}},
         {"ny", T::integer, "6", "boxes across y", 1, 256, false, {}},
         {"nz", T::integer, "6", "boxes across z", 1, 256, false, {}},
-        {"cell", T::choice, "tet", "hex (one hexahedron per box) or tet (six Kuhn tetrahedra)",
-         0, 0, false, {"tet", "hex"}},
-        {"pattern", T::choice, "random",
-         "what is carved: random boxes, straight tunnels, or interior cavities", 0, 0, false,
+        {"cell",
+         T::choice,
+         "tet",
+         "hex (one hexahedron per box) or tet (six Kuhn tetrahedra)",
+         0,
+         0,
+         false,
+         {"tet", "hex"}},
+        {"pattern",
+         T::choice,
+         "random",
+         "what is carved: random boxes, straight tunnels, or interior cavities",
+         0,
+         0,
+         false,
          {"random", "tunnels", "cavities"}},
-        {"carve", T::real, "0.35", "fraction of the boxes removed (per box for random, cavities)",
-         0, 0.95, false, {}},
-        {"stretch", T::real, "1",
-         "largest ratio of box sides (powers of two in [1, stretch] per layer)", 1, 1e6, false,
+        {"carve",
+         T::real,
+         "0.35",
+         "fraction of the boxes removed (per box for random, cavities)",
+         0,
+         0.95,
+         false,
+         {}},
+        {"stretch",
+         T::real,
+         "1",
+         "largest ratio of box sides (powers of two in [1, stretch] per layer)",
+         1,
+         1e6,
+         false,
          {}},
     };
 }
@@ -53,7 +75,7 @@ CarvedParams from_values(const ParamValues& v, uint64_t seed) {
     p.nz = static_cast<int>(v.integer("nz"));
     p.cell = v.choice("cell") == "tet" ? GridCell::tet : GridCell::hex;
     const std::string& pat = v.choice("pattern");
-    p.pattern = pat == "random" ? Pattern::random
+    p.pattern = pat == "random"    ? Pattern::random
                 : pat == "tunnels" ? Pattern::tunnels
                                    : Pattern::cavities;
     p.carve = v.real("carve"), p.stretch = v.real("stretch");
@@ -95,10 +117,12 @@ GroundTruth carved_truth(const ParamValues&, uint64_t, const Mesh&) {
     return {Acyclicity::acyclic,
             "a subset of the boxes of a rectilinear grid (Kuhn tetrahedra refine each box): the "
             "grid planes are a binary space partition ordering the boxes from every viewpoint",
-            {}, {}, {}};
+            {},
+            {},
+            {}};
 }
 
-}  // namespace
+} // namespace
 
 std::vector<uint8_t> carved_mask(const CarvedParams& p) {
     check_params(kName, carved_specs(), to_values(p));
@@ -110,8 +134,8 @@ std::vector<uint8_t> carved_mask(const CarvedParams& p) {
         for (int k = 0; k < p.nz; ++k)
             for (int j = 0; j < p.ny; ++j)
                 for (int i = 0; i < p.nx; ++i) {
-                    bool interior = i > 0 && j > 0 && k > 0 && i < p.nx - 1 && j < p.ny - 1 &&
-                                    k < p.nz - 1;
+                    bool interior =
+                        i > 0 && j > 0 && k > 0 && i < p.nx - 1 && j < p.ny - 1 && k < p.nz - 1;
                     bool eligible = p.pattern == Pattern::random || interior;
                     if (rng.coin(p.carve) && eligible)
                         keep[(std::size_t(k) * p.ny + j) * p.nx + i] = 0;
@@ -167,4 +191,4 @@ FamilyInfo carved_family() {
     return f;
 }
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -1,11 +1,11 @@
 #pragma once
 // `carved`: a structured grid with random cells carved out (no TetGen needed).
-#include <cstdint>
-
 #include "core/limits.h"
 #include "families/grid.h"
 #include "families/registry.h"
 #include "mesh/mesh.h"
+
+#include <cstdint>
 
 namespace vo::families {
 
@@ -23,8 +23,8 @@ struct CarvedParams {
     GridCell cell = GridCell::tet;
     Pattern pattern = Pattern::random;
     double carve = 0.35;
-    double stretch = 1;  // largest ratio of box sides
-    uint64_t seed = 0;   // which boxes go, the spacings and the scalar field
+    double stretch = 1; // largest ratio of box sides
+    uint64_t seed = 0;  // which boxes go, the spacings and the scalar field
 };
 
 // Deterministic. Throws UsageError for bad parameters, ResourceError beyond `limits`.
@@ -34,4 +34,4 @@ std::vector<uint8_t> carved_mask(const CarvedParams& p);
 
 FamilyInfo carved_family();
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -1,9 +1,9 @@
 #include "families/cyclic.h"
 
-#include <cmath>
-
 #include "core/error.h"
 #include "families/views.h"
+
+#include <cmath>
 
 #ifdef VISORDER_HAVE_TETGEN
 #include "families/cyclic_embedded.h"
@@ -31,12 +31,24 @@ std::vector<ParamSpec> cyclic_specs() {
          "ring (the sticks alone) or embedded (inside a box filled by TetGen; TetGen builds only)",
          0, 0, false, variants()},
         {"count", T::integer, "3", "sticks around the ring", 3, 12, false, {}},
-        {"cell", T::choice, "tet", "cell type of the sticks (embedded: tet only)", 0, 0, false,
+        {"cell",
+         T::choice,
+         "tet",
+         "cell type of the sticks (embedded: tet only)",
+         0,
+         0,
+         false,
          {"tet", "hex"}},
         {"thickness", T::real, "0.25", "vertical size of a stick", 0.05, 0.5, false, {}},
         {"width", T::real, "0.5", "horizontal size of a stick", 0.125, 0.5, false, {}},
-        {"margin", T::real, "1.5", "embedded: clearance of the box around the ring", 0.5, 8,
-         false, {}},
+        {"margin",
+         T::real,
+         "1.5",
+         "embedded: clearance of the box around the ring",
+         0.5,
+         8,
+         false,
+         {}},
     };
 }
 
@@ -70,7 +82,7 @@ GroundTruth cyclic_truth(const ParamValues& v, uint64_t seed, const Mesh& mesh) 
     return sticks_ring_truth(p.sticks, mesh.bounds(), p.variant == Variant::ring);
 }
 
-}  // namespace
+} // namespace
 
 double sticks_crossing_radius(const SticksParams& p) {
     // Hexahedron: a strip of half width w/2 about each stick's axis, which both run over the
@@ -86,9 +98,9 @@ GroundTruth sticks_ring_truth(const SticksParams& p, const Bounds3& box, bool ri
     GroundTruth t;
     t.kind = Acyclicity::cyclic;
     t.reason = "each stick passes above the next one around the ring near a corner; seen along "
-               "+-z every stick occludes the next, a cycle of " + std::to_string(p.count) +
-               " cells";
-    double pixel = sticks_crossing_radius(p);  // every point is within pixel / sqrt 2 of a centre
+               "+-z every stick occludes the next, a cycle of " +
+               std::to_string(p.count) + " cells";
+    double pixel = sticks_crossing_radius(p); // every point is within pixel / sqrt 2 of a centre
     for (int sign : {-1, 1}) {
         try {
             View v = axis_view(box, 2, sign, pixel);
@@ -169,4 +181,4 @@ FamilyInfo cyclic_family() {
     return f;
 }
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -1,11 +1,11 @@
 #pragma once
 // `cyclic`: meshes with visibility cycles built in, and the views from which the cycle is visible.
-#include <cstdint>
-
 #include "core/limits.h"
 #include "families/registry.h"
 #include "families/sticks.h"
 #include "mesh/mesh.h"
+
+#include <cstdint>
 
 namespace vo::families {
 
@@ -17,8 +17,8 @@ namespace vo::families {
 struct CyclicParams {
     enum class Variant : uint8_t { ring, embedded };
     Variant variant = Variant::ring;
-    SticksParams sticks;  // count, hex, thickness, width, seed
-    double margin = 1.5;  // embedded: the box's clearance around the ring
+    SticksParams sticks; // count, hex, thickness, width, seed
+    double margin = 1.5; // embedded: the box's clearance around the ring
 };
 
 // Deterministic. Throws UsageError for bad parameters (embedded without TetGen, embedded with
@@ -44,9 +44,9 @@ GroundTruth sticks_ring_truth(const SticksParams& p, const Bounds3& box, bool ri
 
 FamilyInfo cyclic_family();
 
-}  // namespace vo::families
+} // namespace vo::families
 
 namespace vo::families {
 // The ground truth of a `sticks` family mesh (registered with that family): its ring alone.
 GroundTruth sticks_family_truth(const ParamValues& values, uint64_t seed, const Mesh& mesh);
-}  // namespace vo::families
+} // namespace vo::families

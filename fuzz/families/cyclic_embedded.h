@@ -13,4 +13,4 @@ namespace vo::families {
 // smooth function of the position elsewhere.
 Mesh make_embedded_cycle(const CyclicParams& p, const Limits& limits);
 
-}  // namespace vo::families
+} // namespace vo::families

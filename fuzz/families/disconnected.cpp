@@ -1,7 +1,5 @@
 #include "families/disconnected.h"
 
-#include <cmath>
-
 #include "core/error.h"
 #include "families/build.h"
 #include "families/exact_ops.h"
@@ -9,6 +7,8 @@
 #include "families/rng.h"
 #include "families/spheres.h"
 #include "predicates/predicates.h"
+
+#include <cmath>
 
 namespace vo::families {
 
@@ -20,12 +20,30 @@ std::vector<ParamSpec> disconnected_specs() {
     using T = ParamType;
     return {
         {"slots", T::integer, "3", "slots per axis (slots^3 components at most)", 1, 8, false, {}},
-        {"min-scale", T::real, "0.001", "smallest slot side (rounded to a power of two)", 1e-6, 1,
-         false, {}},
-        {"max-scale", T::real, "1000", "largest slot side (rounded to a power of two)", 1, 1e6,
-         false, {}},
-        {"spheres", T::integer, "2", "slots holding a zoo sphere (makes the truth unknown)", 0,
-         64, false, {}},
+        {"min-scale",
+         T::real,
+         "0.001",
+         "smallest slot side (rounded to a power of two)",
+         1e-6,
+         1,
+         false,
+         {}},
+        {"max-scale",
+         T::real,
+         "1000",
+         "largest slot side (rounded to a power of two)",
+         1,
+         1e6,
+         false,
+         {}},
+        {"spheres",
+         T::integer,
+         "2",
+         "slots holding a zoo sphere (makes the truth unknown)",
+         0,
+         64,
+         false,
+         {}},
         {"empty", T::real, "0.15", "probability that a slot stays empty", 0, 0.9, false, {}},
     };
 }
@@ -66,7 +84,9 @@ struct Part {
     }
 };
 
-double dyadic(Rng& rng, int lo64, int hi64) { return rng.range(lo64, hi64) / 64.0; }
+double dyadic(Rng& rng, int lo64, int hi64) {
+    return rng.range(lo64, hi64) / 64.0;
+}
 Vec3 dyadic(Rng& rng, int lo64, int hi64, int zlo64, int zhi64) {
     return {dyadic(rng, lo64, hi64), dyadic(rng, lo64, hi64), dyadic(rng, zlo64, zhi64)};
 }
@@ -120,7 +140,9 @@ Part touching(Rng& rng, const std::vector<Vec3>& a, const std::vector<Vec3>& b, 
     return part;
 }
 
-Vec3 on_plane(Rng& rng) { return {dyadic(rng, 16, 48), dyadic(rng, 16, 48), 0.5}; }
+Vec3 on_plane(Rng& rng) {
+    return {dyadic(rng, 16, 48), dyadic(rng, 16, 48), 0.5};
+}
 
 // A triangle in the mid plane, non-degenerate.
 std::vector<Vec3> plane_triangle(Rng& rng) {
@@ -181,13 +203,13 @@ Part zoo_cell(Rng& rng, std::string& kind) {
         }
         part.cell(CellType::hexahedron, {0, 1, 2, 3, 4, 5, 6, 7});
     } else if (which == 1) {
-        kind = "wedge";  // bottom (0, 1, 2) clockwise from above: its face normal points down
+        kind = "wedge"; // bottom (0, 1, 2) clockwise from above: its face normal points down
         for (double z : {z0, z1}) {
             part.point({x0, y0, z}), part.point({x0, y1, z}), part.point({x1, y0, z});
         }
         part.cell(CellType::wedge, {0, 1, 2, 3, 4, 5});
     } else {
-        kind = "pyramid";  // base counterclockwise from the apex above
+        kind = "pyramid"; // base counterclockwise from the apex above
         part.point({x0, y0, z0}), part.point({x1, y0, z0});
         part.point({x1, y1, z0}), part.point({x0, y1, z0});
         part.point({dyadic(rng, 24, 40), dyadic(rng, 24, 40), z1});
@@ -255,16 +277,18 @@ GroundTruth disconnected_truth(const ParamValues& v, uint64_t, const Mesh&) {
     return {Acyclicity::acyclic,
             "components in the boxes of a rectilinear grid (a binary space partition), each one "
             "convex cell, two convex cells on either side of a plane, or a Kuhn grid block",
-            {}, {}, {}};
+            {},
+            {},
+            {}};
 }
 
-}  // namespace
+} // namespace
 
 Mesh make_disconnected(const DisconnectedParams& p, const Limits& limits,
                        std::vector<DisconnectedItem>* items) {
     check_params(kName, disconnected_specs(), to_values(p));
     const uint64_t slots = uint64_t(p.slots) * p.slots * p.slots;
-    check_mesh_size(kName, slots * 170, slots * 170, slots * 800, limits);  // sphere: 160 cells
+    check_mesh_size(kName, slots * 170, slots * 170, slots * 800, limits); // sphere: 160 cells
     Rng rng(p.seed, 40);
     std::vector<double> xs = slot_coordinates(p, rng), ys = slot_coordinates(p, rng),
                         zs = slot_coordinates(p, rng);
@@ -337,4 +361,4 @@ FamilyInfo disconnected_family() {
     return f;
 }
 
-}  // namespace vo::families
+} // namespace vo::families

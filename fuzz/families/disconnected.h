@@ -1,13 +1,13 @@
 #pragma once
 // `disconnected`: many components at very different scales, some touching at a vertex or an
 // edge without sharing a face.
-#include <cstdint>
-#include <string>
-#include <vector>
-
 #include "core/limits.h"
 #include "families/registry.h"
 #include "mesh/mesh.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
 
 namespace vo::families {
 
@@ -27,7 +27,7 @@ struct DisconnectedParams {
     double min_scale = 1e-3, max_scale = 1e3;
     int spheres = 2;
     double empty = 0.15;
-    uint64_t seed = 0;  // slot sizes, what each slot holds and its shape, the scalars
+    uint64_t seed = 0; // slot sizes, what each slot holds and its shape, the scalars
 };
 
 // What a slot holds: "tet", "cluster", "hexahedron", "wedge", "pyramid", "sphere",
@@ -46,4 +46,4 @@ Mesh make_disconnected(const DisconnectedParams& p, const Limits& limits = defau
 
 FamilyInfo disconnected_family();
 
-}  // namespace vo::families
+} // namespace vo::families

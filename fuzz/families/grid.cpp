@@ -23,7 +23,7 @@ struct GridPoints {
     const RectGrid& g;
     const GridMaps& maps;
     Mesh& m;
-    std::vector<int32_t> id;  // -1 until used
+    std::vector<int32_t> id; // -1 until used
     int32_t at(int i, int j, int k) {
         const std::size_t sx = g.x.size(), sy = g.y.size();
         std::size_t key = (static_cast<std::size_t>(k) * sy + j) * sx + i;
@@ -37,7 +37,7 @@ struct GridPoints {
     }
 };
 
-}  // namespace
+} // namespace
 
 int64_t append_grid(Mesh& m, const RectGrid& g, GridCell kind, const GridMaps& maps) {
     VO_CHECK(g.nx() >= 1 && g.ny() >= 1 && g.nz() >= 1);
@@ -47,7 +47,7 @@ int64_t append_grid(Mesh& m, const RectGrid& g, GridCell kind, const GridMaps& m
         for (int j = 0; j < g.ny(); ++j)
             for (int i = 0; i < g.nx(); ++i) {
                 if (maps.keep && !maps.keep(i, j, k)) continue;
-                int32_t corner[8];  // bit 0: +x, bit 1: +y, bit 2: +z
+                int32_t corner[8]; // bit 0: +x, bit 1: +y, bit 2: +z
                 for (int b = 0; b < 8; ++b)
                     corner[b] = pts.at(i + (b & 1), j + ((b >> 1) & 1), k + ((b >> 2) & 1));
                 if (kind == GridCell::tet) {
@@ -63,4 +63,4 @@ int64_t append_grid(Mesh& m, const RectGrid& g, GridCell kind, const GridMaps& m
     return added;
 }
 
-}  // namespace vo::families
+} // namespace vo::families

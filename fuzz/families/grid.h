@@ -5,18 +5,18 @@
 // from every viewpoint: the grid planes form a binary space partition that orders its boxes for
 // any eye, and the six Kuhn tetrahedra of a box form a fan around its main diagonal, which is
 // ordered by the angle about that axis. Any subset of its cells keeps that order.
+#include "mesh/mesh.h"
+
 #include <cstdint>
 #include <functional>
 #include <vector>
-
-#include "mesh/mesh.h"
 
 namespace vo::families {
 
 enum class GridCell : uint8_t { tet, hex };
 
 struct RectGrid {
-    std::vector<double> x, y, z;  // strictly increasing grid coordinates
+    std::vector<double> x, y, z; // strictly increasing grid coordinates
     int nx() const { return static_cast<int>(x.size()) - 1; }
     int ny() const { return static_cast<int>(y.size()) - 1; }
     int nz() const { return static_cast<int>(z.size()) - 1; }
@@ -48,4 +48,4 @@ inline int64_t grid_cell_count(const RectGrid& g, GridCell kind) {
 // Appends one point and its scalar; returns its id.
 int32_t push_point(Mesh& m, const Vec3& p, double scalar);
 
-}  // namespace vo::families
+} // namespace vo::families

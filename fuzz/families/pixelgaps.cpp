@@ -1,18 +1,18 @@
 #include "families/pixelgaps.h"
 
-#include <cmath>
-
 #include "core/error.h"
 #include "families/build.h"
 #include "families/detmath.h"
 #include "families/rng.h"
+
+#include <cmath>
 
 namespace vo::families {
 
 namespace {
 
 constexpr const char* kName = "pixelgaps";
-constexpr int kUnitBits = 28;  // lattice units per cell in [2^28, 2^29)
+constexpr int kUnitBits = 28; // lattice units per cell in [2^28, 2^29)
 constexpr int kMaxGapCells = 16;
 
 std::vector<ParamSpec> pixelgaps_specs() {
@@ -22,14 +22,31 @@ std::vector<ParamSpec> pixelgaps_specs() {
         {"ny", T::integer, "6", "boxes across the second in-slab axis", 1, 256, false, {}},
         {"layers", T::integer, "2", "box layers per slab", 1, 64, false, {}},
         {"slabs", T::integer, "4", "number of slabs", 2, 64, false, {}},
-        {"gap", T::real, "0.01",
+        {"gap",
+         T::real,
+         "0.01",
          "gap between slabs in world units (0 touches; see views.h framed_pixel_size for a "
          "pixel's world size; at most 16 cells)",
-         0, 1e9, false, {}},
+         0,
+         1e9,
+         false,
+         {}},
         {"cell", T::real, "1", "edge length of a box in world units", 1e-9, 1e9, false, {}},
-        {"orient", T::choice, "random", "random (exact rotation from the seed) or axis", 0, 0,
-         false, {"random", "axis"}},
-        {"cell-type", T::choice, "tet", "tet (six Kuhn tetrahedra per box) or hex", 0, 0, false,
+        {"orient",
+         T::choice,
+         "random",
+         "random (exact rotation from the seed) or axis",
+         0,
+         0,
+         false,
+         {"random", "axis"}},
+        {"cell-type",
+         T::choice,
+         "tet",
+         "tet (six Kuhn tetrahedra per box) or hex",
+         0,
+         0,
+         false,
          {"tet", "hex"}},
     };
 }
@@ -77,7 +94,9 @@ void set_matrix(PixelGapsLayout& l) {
     l.normal = {m[0][2] / n, m[1][2] / n, m[2][2] / n};
 }
 
-void fail(const std::string& what) { throw UsageError(std::string(kName) + ": " + what); }
+void fail(const std::string& what) {
+    throw UsageError(std::string(kName) + ": " + what);
+}
 
 Mesh make_from_values(const ParamValues& v, uint64_t seed, const Limits& limits) {
     return make_pixelgaps(from_values(v, seed), limits);
@@ -87,10 +106,12 @@ GroundTruth pixelgaps_truth(const ParamValues&, uint64_t, const Mesh&) {
     return {Acyclicity::acyclic,
             "an exactly rotated rectilinear grid cut into parallel slabs: the grid and slab "
             "planes are a binary space partition ordering the boxes from every viewpoint",
-            {}, {}, {}};
+            {},
+            {},
+            {}};
 }
 
-}  // namespace
+} // namespace
 
 PixelGapsLayout pixelgaps_layout(const PixelGapsParams& p) {
     check_params(kName, pixelgaps_specs(), to_values(p));
@@ -100,7 +121,7 @@ PixelGapsLayout pixelgaps_layout(const PixelGapsParams& p) {
     // unit = norm 2^e with cell / unit in [2^28, 2^29).
     double n = static_cast<double>(l.norm);
     int e = 0;
-    std::frexp(p.cell / n, &e);  // cell / n = m 2^e, m in [0.5, 1)
+    std::frexp(p.cell / n, &e); // cell / n = m 2^e, m in [0.5, 1)
     l.exponent = e - 1 - kUnitBits;
     double unit = std::ldexp(n, l.exponent);
     l.unit_cells = static_cast<int64_t>(std::nearbyint(p.cell / unit));
@@ -183,4 +204,4 @@ FamilyInfo pixelgaps_family() {
     return f;
 }
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -1,12 +1,12 @@
 #pragma once
 // `pixelgaps`: parallel slabs at any orientation separated by gaps down to a pixel and below.
-#include <array>
-#include <cstdint>
-
 #include "core/limits.h"
 #include "families/grid.h"
 #include "families/registry.h"
 #include "mesh/mesh.h"
+
+#include <array>
+#include <cstdint>
 
 namespace vo::families {
 
@@ -20,23 +20,23 @@ namespace vo::families {
 // binary space partition. With orient = axis the rotation is the identity.
 struct PixelGapsParams {
     int nx = 6, ny = 6, layers = 2, slabs = 4;
-    double gap = 0.01;  // world units; at most 16 cells
-    double cell = 1;    // world units
+    double gap = 0.01; // world units; at most 16 cells
+    double cell = 1;   // world units
     bool random_orientation = true;
     GridCell cell_type = GridCell::tet;
-    uint64_t seed = 0;  // the rotation and the scalar field
+    uint64_t seed = 0; // the rotation and the scalar field
 };
 
 // The exact construction behind a mesh.
 struct PixelGapsLayout {
-    std::array<int64_t, 4> quaternion{1, 0, 0, 0};  // w, x, y, z
-    int64_t norm = 1;                                // w^2 + x^2 + y^2 + z^2
-    int64_t matrix[3][3] = {};                       // norm * R
-    int64_t unit_cells = 0;                          // lattice units per cell
-    int64_t unit_gap = 0;                            // lattice units per gap
-    int exponent = 0;                                // world = M * lattice * 2^exponent
-    double cell = 0, gap = 0;                        // exact world sizes
-    Vec3 normal;                                     // R e_z (rounded): the slabs' normal
+    std::array<int64_t, 4> quaternion{1, 0, 0, 0}; // w, x, y, z
+    int64_t norm = 1;                              // w^2 + x^2 + y^2 + z^2
+    int64_t matrix[3][3] = {};                     // norm * R
+    int64_t unit_cells = 0;                        // lattice units per cell
+    int64_t unit_gap = 0;                          // lattice units per gap
+    int exponent = 0;                              // world = M * lattice * 2^exponent
+    double cell = 0, gap = 0;                      // exact world sizes
+    Vec3 normal;                                   // R e_z (rounded): the slabs' normal
 };
 // Throws UsageError for bad parameters (a gap of more than 16 cells, or a positive gap below
 // the unit).
@@ -47,4 +47,4 @@ Mesh make_pixelgaps(const PixelGapsParams& p, const Limits& limits = default_lim
 
 FamilyInfo pixelgaps_family();
 
-}  // namespace vo::families
+} // namespace vo::families

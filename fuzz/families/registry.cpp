@@ -1,7 +1,5 @@
 #include "families/registry.h"
 
-#include <algorithm>
-
 #include "core/error.h"
 #include "families/carved.h"
 #include "families/cyclic.h"
@@ -10,8 +8,10 @@
 #include "families/pixelgaps.h"
 #include "families/slabs.h"
 #include "families/spheres.h"
-#include "families/stiff.h"
 #include "families/sticks.h"
+#include "families/stiff.h"
+
+#include <algorithm>
 
 #if defined(VISORDER_HAVE_TETGEN) && defined(VISORDER_HAVE_OPENMESH)
 #include "families/nonconvex/nonconvex.h"
@@ -21,9 +21,12 @@ namespace vo::families {
 
 const char* to_string(Acyclicity a) {
     switch (a) {
-    case Acyclicity::acyclic: return "acyclic";
-    case Acyclicity::cyclic: return "cyclic";
-    case Acyclicity::unknown: break;
+    case Acyclicity::acyclic:
+        return "acyclic";
+    case Acyclicity::cyclic:
+        return "cyclic";
+    case Acyclicity::unknown:
+        break;
     }
     return "unknown";
 }
@@ -38,16 +41,16 @@ FamilyInfo sticks_with_truth() {
 }
 
 std::vector<FamilyInfo> all_families() {
-    std::vector<FamilyInfo> f = {slabs_family(),     helix_family(),     sticks_with_truth(),
-                                 spheres_family(),   carved_family(),    disconnected_family(),
-                                 pixelgaps_family(), cyclic_family(),    stiff_family()};
+    std::vector<FamilyInfo> f = {slabs_family(),     helix_family(),  sticks_with_truth(),
+                                 spheres_family(),   carved_family(), disconnected_family(),
+                                 pixelgaps_family(), cyclic_family(), stiff_family()};
 #if defined(VISORDER_HAVE_TETGEN) && defined(VISORDER_HAVE_OPENMESH)
     f.push_back(nonconvex_family());
 #endif
     return f;
 }
 
-}  // namespace
+} // namespace
 
 const std::vector<FamilyInfo>& registry() {
     static const std::vector<FamilyInfo> families = all_families();
@@ -67,8 +70,8 @@ std::vector<std::string> family_names() {
 }
 
 std::string family_help(const FamilyInfo& family) {
-    std::string s = "usage: visorder gen " + family.name +
-                    " --seed N [--PARAM VALUE ...] --out MESH\n\n";
+    std::string s =
+        "usage: visorder gen " + family.name + " --seed N [--PARAM VALUE ...] --out MESH\n\n";
     s += family.description + "\n\nThe seed changes: " + family.seed_effect + ".\n\nParameters:\n";
     for (const ParamSpec& p : family.params) s += param_help(p) + "\n";
     if (!family.truth_doc.empty()) s += "\nGround truth: " + family.truth_doc + ".\n";
@@ -111,4 +114,4 @@ GeneratedCase generate_case(const std::string& family,
     return {std::move(m), std::move(t)};
 }
 
-}  // namespace vo::families
+} // namespace vo::families

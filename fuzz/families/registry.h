@@ -16,29 +16,29 @@
 // bit-identical everywhere; they are exact dyadic values for sticks, spheres and unrotated,
 // unjittered slabs with a power-of-two scale, rounded otherwise. The properties above are
 // checked exactly by the tests (tests/fuzz), not at generation time.
-#include <cstdint>
-#include <map>
-#include <string>
-#include <vector>
-
 #include "core/limits.h"
 #include "families/params.h"
 #include "families/truth.h"
 #include "mesh/mesh.h"
 
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
 namespace vo::families {
 
 struct FamilyInfo {
     std::string name;
-    std::string summary;      // one line, for the family list
-    std::string description;  // one paragraph, for --help
-    std::string seed_effect;  // what the seed changes ("nothing" for deterministic families)
+    std::string summary;     // one line, for the family list
+    std::string description; // one paragraph, for --help
+    std::string seed_effect; // what the seed changes ("nothing" for deterministic families)
     std::vector<ParamSpec> params;
     Mesh (*make)(const ParamValues& values, uint64_t seed, const Limits& limits);
     // The ground truth of a mesh just made from these values and seed (truth.h); nullptr means
     // unknown. Families know it by construction; it is not measured.
     GroundTruth (*truth)(const ParamValues& values, uint64_t seed, const Mesh& mesh) = nullptr;
-    std::string truth_doc{};  // one line for --help ("acyclic from every view", ...)
+    std::string truth_doc{}; // one line for --help ("acyclic from every view", ...)
 };
 
 // All families, in a fixed order.
@@ -72,4 +72,4 @@ GeneratedCase generate_case(const std::string& family,
                             const std::map<std::string, std::string>& params, uint64_t seed,
                             const Limits& limits = default_limits());
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -1,7 +1,5 @@
 #include "families/stiff.h"
 
-#include <cmath>
-
 #include "core/error.h"
 #include "families/build.h"
 #include "families/detmath.h"
@@ -10,6 +8,8 @@
 #include "families/rng.h"
 #include "families/views.h"
 #include "predicates/predicates.h"
+
+#include <cmath>
 
 namespace vo::families {
 
@@ -21,22 +21,57 @@ using Shape = StiffParams::Shape;
 std::vector<ParamSpec> stiff_specs() {
     using T = ParamType;
     return {
-        {"shape", T::choice, "sliver",
+        {"shape",
+         T::choice,
+         "sliver",
          "grid (thin boxes: flat, needle, tiny tets), sliver, coplanar (faces ulps apart) or tiny "
          "(cells covering no pixel centre)",
-         0, 0, false, {"grid", "sliver", "coplanar", "tiny"}},
+         0,
+         0,
+         false,
+         {"grid", "sliver", "coplanar", "tiny"}},
         {"count", T::integer, "4", "slivers, coplanar pairs or tiny cells", 1, 64, false, {}},
         {"n", T::integer, "4", "grid: boxes per axis", 2, 16, false, {}},
-        {"thin", T::real, "1e-06", "grid: the thin box side (rounded to a power of two)", 1e-12,
-         0.5, false, {}},
-        {"angle", T::real, "0.001", "sliver: smallest dihedral angle in degrees", 1e-4, 10, false,
+        {"thin",
+         T::real,
+         "1e-06",
+         "grid: the thin box side (rounded to a power of two)",
+         1e-12,
+         0.5,
+         false,
          {}},
-        {"ulps", T::integer, "1", "coplanar: distance of the near-coplanar faces in ulps of 1", 0,
-         64, false, {}},
-        {"pixel", T::real, "0.0625",
-         "tiny: pixel size of the lattice view (rounded to a power of two)", 1e-6, 1, false, {}},
-        {"scale", T::real, "1", "scale of all coordinates (rounded to a power of two)", 1e-9, 1e9,
-         false, {}},
+        {"angle",
+         T::real,
+         "0.001",
+         "sliver: smallest dihedral angle in degrees",
+         1e-4,
+         10,
+         false,
+         {}},
+        {"ulps",
+         T::integer,
+         "1",
+         "coplanar: distance of the near-coplanar faces in ulps of 1",
+         0,
+         64,
+         false,
+         {}},
+        {"pixel",
+         T::real,
+         "0.0625",
+         "tiny: pixel size of the lattice view (rounded to a power of two)",
+         1e-6,
+         1,
+         false,
+         {}},
+        {"scale",
+         T::real,
+         "1",
+         "scale of all coordinates (rounded to a power of two)",
+         1e-9,
+         1e9,
+         false,
+         {}},
         {"ox", T::real, "0", "offset x (must keep every coordinate exact)", -1e9, 1e9, false, {}},
         {"oy", T::real, "0", "offset y (must keep every coordinate exact)", -1e9, 1e9, false, {}},
         {"oz", T::real, "0", "offset z (must keep every coordinate exact)", -1e9, 1e9, false, {}},
@@ -44,9 +79,10 @@ std::vector<ParamSpec> stiff_specs() {
 }
 
 const char* shape_text(Shape s) {
-    return s == Shape::grid ? "grid" : s == Shape::sliver ? "sliver"
-                                   : s == Shape::coplanar ? "coplanar"
-                                                          : "tiny";
+    return s == Shape::grid       ? "grid"
+           : s == Shape::sliver   ? "sliver"
+           : s == Shape::coplanar ? "coplanar"
+                                  : "tiny";
 }
 
 ParamValues to_values(const StiffParams& p) {
@@ -62,9 +98,10 @@ ParamValues to_values(const StiffParams& p) {
 StiffParams from_values(const ParamValues& v, uint64_t seed) {
     StiffParams p;
     const std::string& s = v.choice("shape");
-    p.shape = s == "grid" ? Shape::grid : s == "sliver" ? Shape::sliver
-                                      : s == "coplanar" ? Shape::coplanar
-                                                        : Shape::tiny;
+    p.shape = s == "grid"       ? Shape::grid
+              : s == "sliver"   ? Shape::sliver
+              : s == "coplanar" ? Shape::coplanar
+                                : Shape::tiny;
     p.count = static_cast<int>(v.integer("count"));
     p.n = static_cast<int>(v.integer("n"));
     p.ulps = static_cast<int>(v.integer("ulps"));
@@ -124,10 +161,10 @@ AxisMap random_axis_map(Rng& rng) {
 void make_sliver_shape(const StiffParams& p, Rng& rng, Mesh& m, StiffLayout& l) {
     const double h = sliver_height(p.angle);
     for (int k = 0; k < p.count; ++k) {
-        const double lo = 1 + 0.25 * static_cast<double>(rng.range(0, 4));  // L in [1, 2]
+        const double lo = 1 + 0.25 * static_cast<double>(rng.range(0, 4)); // L in [1, 2]
         const double hi = 1 + 0.25 * static_cast<double>(rng.range(0, 4));
-        const Vec3 local[6] = {{0, 0, 0}, {1, 1, 0}, {1, 0, h}, {0, 1, h},
-                               {0.5, 0.5, -lo}, {0.5, 0.5, h + hi}};
+        const Vec3 local[6] = {{0, 0, 0}, {1, 1, 0},       {1, 0, h},
+                               {0, 1, h}, {0.5, 0.5, -lo}, {0.5, 0.5, h + hi}};
         AxisMap map = random_axis_map(rng);
         Bounds3 box;
         for (const Vec3& q : local) box.extend(map(q));
@@ -138,9 +175,9 @@ void make_sliver_shape(const StiffParams& p, Rng& rng, Mesh& m, StiffLayout& l) 
         const std::size_t first = m.num_cells();
         l.part_first_cell.push_back(static_cast<int64_t>(first));
         const int a = base, b = base + 1, c = base + 2, d = base + 3, e = base + 4, f = base + 5;
-        push_tet(m, a, b, c, d);  // the sliver
-        push_tet(m, e, a, b, c), push_tet(m, e, a, b, d);  // caps on its faces through ab
-        push_tet(m, f, c, d, a), push_tet(m, f, c, d, b);  // and through cd
+        push_tet(m, a, b, c, d);                          // the sliver
+        push_tet(m, e, a, b, c), push_tet(m, e, a, b, d); // caps on its faces through ab
+        push_tet(m, f, c, d, a), push_tet(m, f, c, d, b); // and through cd
         fix_orientation(m, first);
     }
 }
@@ -178,7 +215,7 @@ void make_tiny_shape(const StiffParams& p, Rng& rng, Mesh& m, StiffLayout& l) {
         const double i = t % 8, j = t / 8;
         const bool right = rng.coin(0.5), up = rng.coin(0.5);
         auto coord = [&](bool flip) {
-            double u = static_cast<double>(rng.range(4, 24)) / 64;  // [1/16, 3/8]
+            double u = static_cast<double>(rng.range(4, 24)) / 64; // [1/16, 3/8]
             return flip ? 1 - u : u;
         };
         Vec3 q[4];
@@ -195,7 +232,7 @@ void make_tiny_shape(const StiffParams& p, Rng& rng, Mesh& m, StiffLayout& l) {
         fix_orientation(m, first);
     }
     l.part_first_cell.push_back(static_cast<int64_t>(m.num_cells()));
-    RectGrid g;  // ordinary cells, 2 pixels wide, left of the plane x = -pixel
+    RectGrid g; // ordinary cells, 2 pixels wide, left of the plane x = -pixel
     for (int i = 0; i <= 4; ++i) g.x.push_back((2.0 * i - 10) * px), g.y.push_back(2.0 * i * px);
     g.z = {0, 2 * px};
     GridMaps maps;
@@ -228,7 +265,9 @@ GroundTruth stiff_truth(const ParamValues& v, uint64_t seed, const Mesh&) {
     GroundTruth t;
     t.kind = Acyclicity::acyclic;
     switch (p.shape) {
-    case Shape::grid: t.reason = "a rectilinear grid (Kuhn tetrahedra refine its boxes)"; break;
+    case Shape::grid:
+        t.reason = "a rectilinear grid (Kuhn tetrahedra refine its boxes)";
+        break;
     case Shape::sliver:
         t.reason = "bipyramids in slots along x (a binary space partition), each a Delaunay "
                    "tetrahedralization of its six points";
@@ -254,12 +293,12 @@ GroundTruth stiff_truth(const ParamValues& v, uint64_t seed, const Mesh&) {
     return t;
 }
 
-}  // namespace
+} // namespace
 
 double sliver_height(double angle_deg) {
     double s, c;
     det_sincos(angle_deg * kPi / 180, s, c);
-    double t = s / c;  // tan(angle) = 2 h sqrt(1 + h^2): h^2 = (sqrt(1 + t^2) - 1) / 2
+    double t = s / c; // tan(angle) = 2 h sqrt(1 + h^2): h^2 = (sqrt(1 + t^2) - 1) / 2
     double h = t / std::sqrt(2 * (1 + std::sqrt(1 + t * t)));
     return std::ldexp(std::nearbyint(std::ldexp(h, 32)), -32);
 }
@@ -278,7 +317,7 @@ View stiff_tiny_view(const StiffParams& p) {
 
 Mesh make_stiff(const StiffParams& p, const Limits& limits, StiffLayout* layout) {
     check_params(kName, stiff_specs(), to_values(p));
-    uint64_t cells = p.shape == Shape::grid ? 6ull * p.n * p.n * p.n
+    uint64_t cells = p.shape == Shape::grid       ? 6ull * p.n * p.n * p.n
                      : p.shape == Shape::coplanar ? 2ull * 6 * 16 * 2 * p.count
                                                   : 5ull * p.count + 96;
     check_mesh_size(kName, 4 * cells, cells, 4 * cells, limits);
@@ -286,10 +325,18 @@ Mesh make_stiff(const StiffParams& p, const Limits& limits, StiffLayout* layout)
     Mesh m;
     StiffLayout l;
     switch (p.shape) {
-    case Shape::grid: make_grid_shape(p, rng, m, l); break;
-    case Shape::sliver: make_sliver_shape(p, rng, m, l); break;
-    case Shape::coplanar: make_coplanar_shape(p, rng, m, l); break;
-    case Shape::tiny: make_tiny_shape(p, rng, m, l); break;
+    case Shape::grid:
+        make_grid_shape(p, rng, m, l);
+        break;
+    case Shape::sliver:
+        make_sliver_shape(p, rng, m, l);
+        break;
+    case Shape::coplanar:
+        make_coplanar_shape(p, rng, m, l);
+        break;
+    case Shape::tiny:
+        make_tiny_shape(p, rng, m, l);
+        break;
     }
     l.part_first_cell.push_back(static_cast<int64_t>(m.num_cells()));
     if (layout) *layout = l;
@@ -299,28 +346,29 @@ Mesh make_stiff(const StiffParams& p, const Limits& limits, StiffLayout* layout)
 }
 
 FamilyInfo stiff_family() {
-    FamilyInfo f{kName,
-                 "slivers, needles, scales 1e-9 .. 1e9, offsets, faces 1 ulp apart, sub-pixel cells",
-                 "Numerically stiff meshes, all acyclic by construction and exact. shape=grid: a "
-                 "rectilinear n^3 grid whose box sides are 1 or thin, six Kuhn tetrahedra per box "
-                 "(flat tetrahedra, needles, tiny cells). shape=sliver: count bipyramids of five "
-                 "tetrahedra around a sliver whose four small dihedral angles equal angle "
-                 "(degrees, down to 1e-4), in Delaunay position, each under a random signed axis "
-                 "permutation. shape=coplanar: count pairs of sheared grid blocks whose facing "
-                 "faces lie in parallel planes ulps ulps of 1 apart (0: coincident, unshared), "
-                 "triangulated differently. shape=tiny: count tetrahedra inside quadrants of the "
-                 "pixel squares of an orthographic lattice view (views.h), covering no pixel "
-                 "centre, next to a block of ordinary cells. Then every coordinate is scaled by "
-                 "scale (a power of two) and offset by (ox, oy, oz), exactly: parameters that "
-                 "would round a coordinate are refused.",
-                 "the grid's thin layers, the slivers' apexes and orientations, the coplanar "
-                 "shears and triangulations, the tiny cells' shapes and quadrants",
-                 stiff_specs(),
-                 &make_from_values};
+    FamilyInfo f{
+        kName,
+        "slivers, needles, scales 1e-9 .. 1e9, offsets, faces 1 ulp apart, sub-pixel cells",
+        "Numerically stiff meshes, all acyclic by construction and exact. shape=grid: a "
+        "rectilinear n^3 grid whose box sides are 1 or thin, six Kuhn tetrahedra per box "
+        "(flat tetrahedra, needles, tiny cells). shape=sliver: count bipyramids of five "
+        "tetrahedra around a sliver whose four small dihedral angles equal angle "
+        "(degrees, down to 1e-4), in Delaunay position, each under a random signed axis "
+        "permutation. shape=coplanar: count pairs of sheared grid blocks whose facing "
+        "faces lie in parallel planes ulps ulps of 1 apart (0: coincident, unshared), "
+        "triangulated differently. shape=tiny: count tetrahedra inside quadrants of the "
+        "pixel squares of an orthographic lattice view (views.h), covering no pixel "
+        "centre, next to a block of ordinary cells. Then every coordinate is scaled by "
+        "scale (a power of two) and offset by (ox, oy, oz), exactly: parameters that "
+        "would round a coordinate are refused.",
+        "the grid's thin layers, the slivers' apexes and orientations, the coplanar "
+        "shears and triangulations, the tiny cells' shapes and quadrants",
+        stiff_specs(),
+        &make_from_values};
     f.truth = &stiff_truth;
     f.truth_doc = "acyclic from every view; shape=tiny adds the lattice view whose pixel centres "
                   "the tiny cells miss";
     return f;
 }
 
-}  // namespace vo::families
+} // namespace vo::families

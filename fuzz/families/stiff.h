@@ -1,12 +1,12 @@
 #pragma once
 // `stiff`: numerically stiff and extreme meshes (slivers, needles, huge and tiny scales, offsets,
 // near-coplanar faces one ulp apart, cells smaller than a pixel), all acyclic by construction.
-#include <cstdint>
-#include <vector>
-
 #include "core/limits.h"
 #include "families/registry.h"
 #include "mesh/mesh.h"
+
+#include <cstdint>
+#include <vector>
 
 namespace vo::families {
 
@@ -32,12 +32,12 @@ struct StiffParams {
     enum class Shape : uint8_t { grid, sliver, coplanar, tiny };
     Shape shape = Shape::sliver;
     int count = 4;
-    int n = 4;              // grid: boxes per axis
-    double thin = 1e-6;     // grid: the thin side (rounded to a power of two)
-    double angle = 1e-3;    // sliver: smallest dihedral angle in degrees
-    int ulps = 1;           // coplanar: the gap between the near-coplanar faces
-    double pixel = 0.0625;  // tiny: the lattice view's pixel (rounded to a power of two)
-    double scale = 1;       // rounded to a power of two
+    int n = 4;             // grid: boxes per axis
+    double thin = 1e-6;    // grid: the thin side (rounded to a power of two)
+    double angle = 1e-3;   // sliver: smallest dihedral angle in degrees
+    int ulps = 1;          // coplanar: the gap between the near-coplanar faces
+    double pixel = 0.0625; // tiny: the lattice view's pixel (rounded to a power of two)
+    double scale = 1;      // rounded to a power of two
     double ox = 0, oy = 0, oz = 0;
     uint64_t seed = 0;
 };
@@ -46,7 +46,7 @@ struct StiffParams {
 // cell, the grid, the tiny shape's block) and, for coplanar, each pair's shear s (z += s x,
 // before scale and offset).
 struct StiffLayout {
-    std::vector<int64_t> part_first_cell;  // part k has cells [first[k], first[k + 1])
+    std::vector<int64_t> part_first_cell; // part k has cells [first[k], first[k + 1])
     std::vector<double> shears;
 };
 
@@ -67,4 +67,4 @@ View stiff_tiny_view(const StiffParams& p);
 
 FamilyInfo stiff_family();
 
-}  // namespace vo::families
+} // namespace vo::families

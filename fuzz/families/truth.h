@@ -9,31 +9,31 @@
 // from every viewpoint (Edelsbrunner 1990; paper section 2). "Cyclic" means that from each listed
 // view no order is image-space correct: the family built cells that occlude each other cyclically
 // along pixel rays it can name.
+#include "view/view.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "view/view.h"
-
 namespace vo::families {
 
 enum class Acyclicity : uint8_t {
-    unknown,  // no claim (e.g. a constrained Delaunay mesh with Steiner points)
-    acyclic,  // acyclic from every view, perspective or orthographic, eye anywhere
-    cyclic,   // a visibility cycle is visible from each of cyclic_views
+    unknown, // no claim (e.g. a constrained Delaunay mesh with Steiner points)
+    acyclic, // acyclic from every view, perspective or orthographic, eye anywhere
+    cyclic,  // a visibility cycle is visible from each of cyclic_views
 };
 const char* to_string(Acyclicity a);
 
 // A view with a property that holds exactly, stated in `guarantee`.
 struct NamedView {
-    std::string name;       // "eye-on-face-plane", "lattice-vertices", ...
-    std::string guarantee;  // what holds, exactly (one or two sentences)
+    std::string name;      // "eye-on-face-plane", "lattice-vertices", ...
+    std::string guarantee; // what holds, exactly (one or two sentences)
     View view;
 };
 
 struct GroundTruth {
     Acyclicity kind = Acyclicity::unknown;
-    std::string reason;  // why, in one or two sentences (empty for unknown)
+    std::string reason; // why, in one or two sentences (empty for unknown)
     // kind == cyclic: from each of these views no image-space correct order exists.
     std::vector<NamedView> cyclic_views;
     // Views from which no visibility cycle exists by construction (meaningful for cyclic
@@ -44,4 +44,4 @@ struct GroundTruth {
     std::vector<NamedView> notable_views;
 };
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -1,13 +1,13 @@
 #include "families/views.h"
 
-#include <cmath>
-#include <numbers>
-
 #include "core/error.h"
 #include "families/exact_ops.h"
 #include "families/params.h"
 #include "families/rng.h"
 #include "predicates/predicates.h"
+
+#include <cmath>
+#include <numbers>
 
 namespace vo::families {
 
@@ -44,14 +44,14 @@ double lattice_eye(double centre, double pixel, double phase) {
     return (std::nearbyint(centre / pixel) + phase - 0.5) * pixel;
 }
 
-}  // namespace
+} // namespace
 
 namespace {
 
 // The frame of an orthographic view along sign e_axis: image right and up axes, and the view
 // with everything but the eye's image coordinates and the size set.
 struct AxisFrame {
-    int ra, ua;  // the image's right and up axes
+    int ra, ua; // the image's right and up axes
 };
 
 AxisFrame axis_frame(int axis, int sign) {
@@ -72,7 +72,9 @@ View axis_view_with(const Bounds3& box, int axis, int sign, double pixel, int wi
     v.ortho_height = height * pixel;
     Vec3 ext = box.extent();
     double depth = nearest_power_of_two(std::max(1.0, 2 * max_abs(ext) + max_abs(box.center())));
-    eye[axis] = sign > 0 ? box.lo[axis] - depth : box.hi[axis] + depth;
+    // A multiple of depth (a power of two) beyond the box, so that eye + sign depth is exact.
+    eye[axis] = sign > 0 ? (std::floor(box.lo[axis] / depth) - 1) * depth
+                         : (std::ceil(box.hi[axis] / depth) + 1) * depth;
     Vec3 target = eye;
     target[axis] = eye[axis] + sign * depth;
     VO_CHECK(sum_is_exact(eye[axis], sign * depth));
@@ -87,7 +89,7 @@ int pixels_across(double extent, double pixel, int margin) {
     return n > 2.0 * kMaxLatticeSide ? 2 * kMaxLatticeSide : static_cast<int>(n);
 }
 
-}  // namespace
+} // namespace
 
 View axis_view(const Bounds3& box, int axis, int sign, double pixel, int margin) {
     if (!(pixel > 0) || !std::isfinite(pixel))
@@ -98,11 +100,9 @@ View axis_view(const Bounds3& box, int axis, int sign, double pixel, int margin)
                           pixels_across(ext[fr.ua], pixel, margin), box.center());
 }
 
-View lattice_view(const Bounds3& box, int axis, int sign, double pixel, double phase,
-                  int margin) {
+View lattice_view(const Bounds3& box, int axis, int sign, double pixel, double phase, int margin) {
     if (!is_power_of_two(pixel))
-        throw UsageError("lattice view: pixel " + format_number(pixel) +
-                         " is not a power of two");
+        throw UsageError("lattice view: pixel " + format_number(pixel) + " is not a power of two");
     AxisFrame fr = axis_frame(axis, sign);
     Vec3 ext = box.extent(), c = box.center();
     int w = power_of_two_at_least(pixels_across(ext[fr.ra], pixel, margin));
@@ -153,7 +153,9 @@ View perspective(const Vec3& eye, const Vec3& target, int width, int height) {
     return v;
 }
 
-Vec3 centroid(const Vec3& a, const Vec3& b, const Vec3& c) { return (a + b + c) / 3.0; }
+Vec3 centroid(const Vec3& a, const Vec3& b, const Vec3& c) {
+    return (a + b + c) / 3.0;
+}
 
 std::string point_text(const Mesh& m, int32_t id) {
     const Vec3& p = m.points[static_cast<std::size_t>(id)];
@@ -170,7 +172,7 @@ bool for_cells_from(const Mesh& m, std::size_t start, Fn&& try_cell) {
     return false;
 }
 
-}  // namespace
+} // namespace
 
 NamedView eye_on_face_plane(const Mesh& m, std::size_t start_cell, int width, int height) {
     NamedView out;
@@ -180,7 +182,7 @@ NamedView eye_on_face_plane(const Mesh& m, std::size_t start_cell, int width, in
         int n = face_triangles(m, c, tris);
         for (int t = 0; t < n; ++t) {
             const int32_t* id = tris[t];
-            for (int r = 0; r < 3; ++r) {  // eye = b + c - a, the parallelogram's fourth corner
+            for (int r = 0; r < 3; ++r) { // eye = b + c - a, the parallelogram's fourth corner
                 const Vec3& a = m.points[id[r]];
                 const Vec3& b = m.points[id[(r + 1) % 3]];
                 const Vec3& cc = m.points[id[(r + 2) % 3]];
@@ -190,8 +192,8 @@ NamedView eye_on_face_plane(const Mesh& m, std::size_t start_cell, int width, in
                 out.view = perspective(eye, centroid(a, b, cc), width, height);
                 out.name = "eye-on-face-plane";
                 out.guarantee = "the eye lies exactly on the plane of the face triangle of cell " +
-                                std::to_string(c) + " with points " + point_text(m, id[0]) +
-                                ", " + point_text(m, id[1]) + ", " + point_text(m, id[2]) +
+                                std::to_string(c) + " with points " + point_text(m, id[0]) + ", " +
+                                point_text(m, id[1]) + ", " + point_text(m, id[2]) +
                                 ", outside it (the parallelogram's fourth corner): orient3d = 0, "
                                 "the face is exactly edge-on";
                 return true;
@@ -213,7 +215,7 @@ NamedView eye_on_edge(const Mesh& m, std::size_t start_cell, int width, int heig
             const Vec3 &a = m.points[ia], &b = m.points[ib];
             if (!sum_is_exact(a, b)) continue;
             Vec3 mid = 0.5 * (a + b);
-            if (!(2.0 * mid == a + b)) continue;  // halving underflowed
+            if (!(2.0 * mid == a + b)) continue; // halving underflowed
             Vec3 target{};
             for (int32_t id : ids) target += m.points[id];
             target = target / static_cast<double>(ids.size());
@@ -242,10 +244,10 @@ NamedView eye_in_cell(const Mesh& m, std::size_t start_cell, int width, int heig
         g = g / static_cast<double>(ids.size());
         int32_t tris[12][3];
         int n = face_triangles(m, c, tris);
-        int sign = 0;  // inside: every outward triangle sees g on its negative side
+        int sign = 0; // inside: every outward triangle sees g on its negative side
         for (int t = 0; t < n; ++t) {
-            int s = to_int(orient3d(m.points[tris[t][0]], m.points[tris[t][1]],
-                                    m.points[tris[t][2]], g, ctx));
+            int s = to_int(
+                orient3d(m.points[tris[t][0]], m.points[tris[t][1]], m.points[tris[t][2]], g, ctx));
             if (s == 0 || (sign != 0 && s != sign)) return false;
             sign = s;
         }
@@ -296,10 +298,9 @@ NamedView grazing_ortho_view(const Mesh& m, std::size_t start_cell, double pixel
                 out.name = "grazing-ortho";
                 out.guarantee = "orthographic along +e_" + std::to_string(axis) +
                                 " exactly, which lies in the plane of the face triangle of cell " +
-                                std::to_string(c) + " with points " +
-                                std::to_string(tris[t][0]) + ", " + std::to_string(tris[t][1]) +
-                                ", " + std::to_string(tris[t][2]) +
-                                ": that face is exactly edge-on";
+                                std::to_string(c) + " with points " + std::to_string(tris[t][0]) +
+                                ", " + std::to_string(tris[t][1]) + ", " +
+                                std::to_string(tris[t][2]) + ": that face is exactly edge-on";
                 return true;
             }
         return false;
@@ -332,11 +333,12 @@ std::vector<NamedView> exact_views(const Mesh& m, uint64_t seed, int width, int 
     attempt([&] {
         return NamedView{"lattice-vertices",
                          "orthographic along -e_z exactly; pixel rays at x, y in " +
-                             format_number(pixel) + " Z (through the vertices and along the "
+                             format_number(pixel) +
+                             " Z (through the vertices and along the "
                              "edges of any grid on that lattice)",
                          lattice_view(box, 2, -1, pixel, 0.0)};
     });
     return out;
 }
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -10,11 +10,11 @@
 // stated property with exact predicates before returning. When a mesh offers no place where a
 // property can be made exact, the generator throws UsageError instead of returning a view that
 // only nearly has it.
-#include <cstdint>
-
 #include "families/truth.h"
 #include "mesh/mesh.h"
 #include "view/view.h"
+
+#include <cstdint>
 
 namespace vo::families {
 
@@ -68,4 +68,4 @@ NamedView grazing_ortho_view(const Mesh& m, std::size_t start_cell, double pixel
 // rounded to a power of two). For the fuzzer.
 std::vector<NamedView> exact_views(const Mesh& m, uint64_t seed, int width, int height);
 
-}  // namespace vo::families
+} // namespace vo::families

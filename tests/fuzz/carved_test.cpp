@@ -1,11 +1,10 @@
 // The `carved` family: what is carved, and what stays.
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <set>
-
 #include "families/carved.h"
 #include "family_cases.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <set>
 
 using namespace vo;
 using namespace vo::families;
@@ -18,7 +17,7 @@ int64_t kept(const std::vector<uint8_t>& mask) {
     return n;
 }
 
-}  // namespace
+} // namespace
 
 TEST(Carved, CellsAreTheKeptBoxes) {
     for (GridCell cell : {GridCell::tet, GridCell::hex})
@@ -51,7 +50,7 @@ TEST(Carved, CavitiesKeepTheOuterLayer) {
             }
     EXPECT_GT(removed_inside, 10);
     TopologyReport r = test::check_family_topology(make_carved(p));
-    EXPECT_EQ(r.components, 1);  // closed cavities inside one body
+    EXPECT_EQ(r.components, 1); // closed cavities inside one body
 }
 
 TEST(Carved, TunnelsGoStraightThrough) {

@@ -1,13 +1,13 @@
 // Cyclic ground truth against the sorter: from the views a family lists as cyclic, SXMPVO
 // (lib/sort/sxmpvo.h) must report a verified cycle; from the views listed as acyclic, none.
-#include <gtest/gtest.h>
-
 #include "families/cyclic.h"
 #include "families/registry.h"
 #include "family_cases.h"
 #include "mesh/topology.h"
 #include "mesh_checks.h"
 #include "sort/sxmpvo.h"
+
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::families;
@@ -16,7 +16,7 @@ namespace {
 
 struct SortOutcome {
     bool cyclic = false, verified = false;
-    std::vector<int32_t> cycle_cells;  // of the first verified cycle
+    std::vector<int32_t> cycle_cells; // of the first verified cycle
 };
 
 SortOutcome sort_from(const Topology& topo, const View& v) {
@@ -45,7 +45,7 @@ void expect_truth_holds(const std::map<std::string, std::string>& params, uint64
     for (const NamedView& v : g.truth.acyclic_views) EXPECT_FALSE(sort_from(topo, v.view).cyclic);
 }
 
-}  // namespace
+} // namespace
 
 TEST(CyclicTruth, RingsOfSticksFromAboveAndBelow) {
     uint64_t seed = 1;
@@ -63,7 +63,9 @@ TEST(CyclicTruth, ExtremeStickSizes) {
     for (const char* count : {"3", "12"})
         for (const char* size : {"0.05", "0.5"}) {
             SCOPED_TRACE(std::string(count) + " " + size);
-            expect_truth_holds({{"count", count}, {"cell", "hex"}, {"thickness", "0.5"},
+            expect_truth_holds({{"count", count},
+                                {"cell", "hex"},
+                                {"thickness", "0.5"},
                                 {"width", size == std::string("0.05") ? "0.125" : "0.5"}},
                                seed++, true);
         }

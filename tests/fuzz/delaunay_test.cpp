@@ -1,12 +1,12 @@
 // Ground truth without the oracle: the meshes the families call Delaunay (hence acyclic) have
 // empty circumspheres, checked exactly with GMP integers (exact_insphere.h).
-#include <gtest/gtest.h>
-
 #include "core/error.h"
+#include "exact_insphere.h"
 #include "families/registry.h"
 #include "families/rng.h"
 #include "families/stiff.h"
-#include "exact_insphere.h"
+
+#include <gtest/gtest.h>
 
 #ifdef VISORDER_HAVE_TETGEN
 #include "families/tetgen/tetgen_run.h"
@@ -20,10 +20,10 @@ using namespace vo::families;
 
 TEST(ExactInsphere, LiteralFixtures) {
     const Vec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0}, d{0, 0, 1};
-    EXPECT_EQ(test::insphere_exact(a, b, c, d, {0.5, 0.5, 0.5}), -1);  // the circumcentre
+    EXPECT_EQ(test::insphere_exact(a, b, c, d, {0.5, 0.5, 0.5}), -1); // the circumcentre
     EXPECT_EQ(test::insphere_exact(a, b, c, d, {5, 5, 5}), 1);
-    EXPECT_EQ(test::insphere_exact(a, b, c, d, {1, 1, 1}), 0);  // on the sphere
-    EXPECT_EQ(test::insphere_exact(a, c, b, d, {1, 1, 1}), 0);  // orientation does not matter
+    EXPECT_EQ(test::insphere_exact(a, b, c, d, {1, 1, 1}), 0); // on the sphere
+    EXPECT_EQ(test::insphere_exact(a, c, b, d, {1, 1, 1}), 0); // orientation does not matter
     EXPECT_EQ(test::insphere_exact(a, c, b, d, {0.5, 0.5, 0.5}), -1);
     // One ulp off the sphere, and coordinates at very different scales.
     const Vec3 off{1, 1, 1 + 0x1.0p-52};
@@ -46,8 +46,8 @@ TEST(StiffDelaunay, SliverBipyramidsAreDelaunay) {
                 one.points.assign(m.points.begin() + 6 * k, m.points.begin() + 6 * k + 6);
                 for (int c = 0; c < 5; ++c) {
                     auto ids = m.cell(static_cast<std::size_t>(5 * k + c));
-                    one.add_cell(CellType::tetra, {ids[0] - 6 * k, ids[1] - 6 * k,
-                                                   ids[2] - 6 * k, ids[3] - 6 * k});
+                    one.add_cell(CellType::tetra,
+                                 {ids[0] - 6 * k, ids[1] - 6 * k, ids[2] - 6 * k, ids[3] - 6 * k});
                 }
                 test::DelaunayReport r = test::check_delaunay(one, one.points);
                 EXPECT_EQ(r.tets, 5);
@@ -65,7 +65,7 @@ TEST(TetgenDelaunay, PointSetModeIsDelaunay) {
     for (int i = 0; i < 120; ++i)
         in.points.push_back({rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)});
     TetgenOutput out = run_tetgen("test", in, "", 1000000);
-    ASSERT_EQ(out.points.size(), in.points.size());  // no Steiner points
+    ASSERT_EQ(out.points.size(), in.points.size()); // no Steiner points
     Mesh m;
     m.points = out.points;
     for (const auto& t : out.tets) m.add_cell(CellType::tetra, {t[0], t[1], t[2], t[3]});
@@ -88,7 +88,7 @@ TEST(TetgenDelaunay, BadInputIsRefusedBeforeTetgenSeesIt) {
     TetgenInput in;
     in.points = {{0, 0, 0}, {1, 1, 0}, {0, 1, 1}};
     refused(in, "", "fewer than 4 points");
-    in.points = {{0, 0, 0}, {1, 0, 1}, {0, 1, 1}, {1, 1, 2}, {2, 3, 5}};  // the plane z = x + y
+    in.points = {{0, 0, 0}, {1, 0, 1}, {0, 1, 1}, {1, 1, 2}, {2, 3, 5}}; // the plane z = x + y
     refused(in, "", "all points in a plane");
     in.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
     refused(in, "", "a flat bounding box");
@@ -97,9 +97,9 @@ TEST(TetgenDelaunay, BadInputIsRefusedBeforeTetgenSeesIt) {
     in.points.pop_back();
     in.facets = {{0, 1, 2}, {0, 1, 3}, {1, 2, 3}, {0, 2, 9}};
     refused(in, "p", "refers to point 9");
-    in.facets = {{0, 1, 2}, {0, 1, 3}};  // an open surface
+    in.facets = {{0, 1, 2}, {0, 1, 3}}; // an open surface
     refused(in, "p", "no tetrahedra");
-    in.facets = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};  // closed: accepted
+    in.facets = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}}; // closed: accepted
     EXPECT_EQ(run_tetgen("test", in, "p", 100).tets.size(), 1u);
 }
 #endif

@@ -1,16 +1,15 @@
 // The `disconnected` family: components at very different scales, touching without sharing a
 // face.
-#include <gtest/gtest.h>
-
-#include <algorithm>
-#include <cmath>
-#include <set>
-
 #include "core/error.h"
 #include "families/disconnected.h"
 #include "families/registry.h"
 #include "family_cases.h"
 #include "predicates/predicates.h"
+
+#include <algorithm>
+#include <cmath>
+#include <gtest/gtest.h>
+#include <set>
 
 using namespace vo;
 using namespace vo::families;
@@ -58,7 +57,7 @@ bool common_edge_midpoint(const Mesh& m, std::size_t a, std::size_t b) {
     return false;
 }
 
-}  // namespace
+} // namespace
 
 TEST(Disconnected, EveryKindOfComponentAppears) {
     std::set<std::string> kinds;
@@ -69,10 +68,19 @@ TEST(Disconnected, EveryKindOfComponentAppears) {
         make_disconnected(p, default_limits(), &items);
         for (const DisconnectedItem& it : items) kinds.insert(it.kind);
     }
-    const std::set<std::string> all = {
-        "tet", "cluster", "hexahedron", "wedge", "pyramid", "sphere", "touch-vertex-shared",
-        "touch-vertex-coincident", "touch-edge-shared", "touch-edge-coincident",
-        "touch-vertex-in-face", "touch-edge-in-face", "touch-edges-crossing"};
+    const std::set<std::string> all = {"tet",
+                                       "cluster",
+                                       "hexahedron",
+                                       "wedge",
+                                       "pyramid",
+                                       "sphere",
+                                       "touch-vertex-shared",
+                                       "touch-vertex-coincident",
+                                       "touch-edge-shared",
+                                       "touch-edge-coincident",
+                                       "touch-vertex-in-face",
+                                       "touch-edge-in-face",
+                                       "touch-edges-crossing"};
     EXPECT_EQ(kinds, all);
 }
 
@@ -89,15 +97,21 @@ TEST(Disconnected, TouchingPairsMeetWithoutSharingAFace) {
             ASSERT_EQ(it.cells, 2);
             ++pairs;
             const std::size_t a = static_cast<std::size_t>(it.first_cell), b = a + 1;
-            EXPECT_NE(topo.component(a), topo.component(b)) << it.kind;  // no shared face
+            EXPECT_NE(topo.component(a), topo.component(b)) << it.kind; // no shared face
             EXPECT_EQ(topo.link_count(a), 0u);
             int ids = shared_ids(m, a, b), same = coincident_points(m, a, b);
-            if (it.kind == "touch-vertex-shared") EXPECT_EQ(ids, 1);
-            else if (it.kind == "touch-edge-shared") EXPECT_EQ(ids, 2);
-            else EXPECT_EQ(ids, 0) << it.kind;
-            if (it.kind == "touch-vertex-coincident") EXPECT_EQ(same, 1);
-            else if (it.kind == "touch-edge-coincident") EXPECT_EQ(same, 2);
-            else EXPECT_EQ(same, 0) << it.kind;
+            if (it.kind == "touch-vertex-shared")
+                EXPECT_EQ(ids, 1);
+            else if (it.kind == "touch-edge-shared")
+                EXPECT_EQ(ids, 2);
+            else
+                EXPECT_EQ(ids, 0) << it.kind;
+            if (it.kind == "touch-vertex-coincident")
+                EXPECT_EQ(same, 1);
+            else if (it.kind == "touch-edge-coincident")
+                EXPECT_EQ(same, 2);
+            else
+                EXPECT_EQ(same, 0) << it.kind;
             if (it.kind == "touch-edges-crossing") {
                 // An edge of each whose midpoints are the same point: they cross there.
                 EXPECT_EQ(on_face_planes(m, a, b), 0);
@@ -146,7 +160,9 @@ TEST(Disconnected, SpheresAndTruth) {
         int n = 0;
         for (const DisconnectedItem& it : items) n += it.kind == "sphere";
         EXPECT_EQ(n, spheres);
-        GroundTruth t = generate_case("disconnected", {{"slots", "3"}, {"spheres", std::to_string(spheres)}}, 2).truth;
+        GroundTruth t =
+            generate_case("disconnected", {{"slots", "3"}, {"spheres", std::to_string(spheres)}}, 2)
+                .truth;
         EXPECT_EQ(t.kind, spheres == 0 ? Acyclicity::acyclic : Acyclicity::unknown);
     }
     EXPECT_THROW(generate("disconnected", {{"slots", "1"}, {"spheres", "2"}}, 1), UsageError);

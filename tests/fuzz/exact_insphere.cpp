@@ -1,12 +1,11 @@
 #include "exact_insphere.h"
 
-#include <gmpxx.h>
+#include "core/check.h"
+#include "predicates/predicates.h"
 
 #include <array>
 #include <cmath>
-
-#include "core/check.h"
-#include "predicates/predicates.h"
+#include <gmpxx.h>
 
 namespace vo::test {
 
@@ -16,7 +15,7 @@ namespace {
 int low_exponent(double x) {
     if (x == 0) return 1 << 20;
     int e = 0;
-    double m = std::frexp(x, &e);  // x = m 2^e, m in [0.5, 1)
+    double m = std::frexp(x, &e); // x = m 2^e, m in [0.5, 1)
     int64_t mi = static_cast<int64_t>(std::ldexp(m, 53));
     int k = e - 53;
     while ((mi & 1) == 0) mi >>= 1, ++k;
@@ -57,8 +56,10 @@ mpz_class lifted_det(const mpz_class d[4][3]) {
             ++row;
         }
         mpz_class term = lift * det3(minor);
-        if ((r + 3) % 2 == 0) total += term;
-        else total -= term;
+        if ((r + 3) % 2 == 0)
+            total += term;
+        else
+            total -= term;
     }
     return total;
 }
@@ -70,7 +71,7 @@ int orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
     return o;
 }
 
-}  // namespace
+} // namespace
 
 int insphere_exact(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e) {
     const Vec3 p[5] = {a, b, c, d, e};
@@ -107,18 +108,18 @@ int insphere(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const V
         long double d3 = minor[0][0] * (minor[1][1] * minor[2][2] - minor[1][2] * minor[2][1]) -
                          minor[0][1] * (minor[1][0] * minor[2][2] - minor[1][2] * minor[2][0]) +
                          minor[0][2] * (minor[1][0] * minor[2][1] - minor[1][1] * minor[2][0]);
-        long double a3 = std::fabs(minor[0][0]) * (std::fabs(minor[1][1] * minor[2][2]) +
-                                                   std::fabs(minor[1][2] * minor[2][1])) +
-                         std::fabs(minor[0][1]) * (std::fabs(minor[1][0] * minor[2][2]) +
-                                                   std::fabs(minor[1][2] * minor[2][0])) +
-                         std::fabs(minor[0][2]) * (std::fabs(minor[1][0] * minor[2][1]) +
-                                                   std::fabs(minor[1][1] * minor[2][0]));
+        long double a3 =
+            std::fabs(minor[0][0]) *
+                (std::fabs(minor[1][1] * minor[2][2]) + std::fabs(minor[1][2] * minor[2][1])) +
+            std::fabs(minor[0][1]) *
+                (std::fabs(minor[1][0] * minor[2][2]) + std::fabs(minor[1][2] * minor[2][0])) +
+            std::fabs(minor[0][2]) *
+                (std::fabs(minor[1][0] * minor[2][1]) + std::fabs(minor[1][1] * minor[2][0]));
         det += ((r + 3) % 2 == 0 ? 1 : -1) * m[r][3] * d3;
         perm_bound += std::fabs(m[r][3]) * a3;
     }
     // The differences p - e round (relative 2^-53 each); a generous bound on everything after.
-    if (std::fabs(det) > 1e-10L * perm_bound)
-        return (det > 0 ? 1 : -1) * orientation(a, b, c, d);
+    if (std::fabs(det) > 1e-10L * perm_bound) return (det > 0 ? 1 : -1) * orientation(a, b, c, d);
     if (exact_calls) ++*exact_calls;
     return insphere_exact(a, b, c, d, e);
 }
@@ -168,9 +169,10 @@ std::vector<double> dihedral_angles_deg(const Vec3& a, const Vec3& b, const Vec3
             cross(e, u, n1), cross(e, w, n2), cross(n1, n2, x);
             L dotn = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
             L sinn = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
-            out.push_back(static_cast<double>(std::atan2(sinn, dotn) * 180 / 3.14159265358979323846L));
+            out.push_back(
+                static_cast<double>(std::atan2(sinn, dotn) * 180 / 3.14159265358979323846L));
         }
     return out;
 }
 
-}  // namespace vo::test
+} // namespace vo::test

@@ -3,11 +3,11 @@
 // of two, so after scaling the five points by a common power of two the determinant is an exact
 // integer polynomial. A double evaluation with a generous error bound decides first; the exact
 // one runs when it cannot. And dihedral angles for the stiff family's claims.
-#include <cstdint>
-#include <vector>
-
 #include "core/vec.h"
 #include "mesh/mesh.h"
+
+#include <cstdint>
+#include <vector>
 
 namespace vo::test {
 
@@ -29,7 +29,6 @@ DelaunayReport check_delaunay(const Mesh& m, const std::vector<Vec3>& points);
 
 // Approximate (long double): the six interior dihedral angles of tetrahedron (a, b, c, d), in
 // degrees.
-std::vector<double> dihedral_angles_deg(const Vec3& a, const Vec3& b, const Vec3& c,
-                                        const Vec3& d);
+std::vector<double> dihedral_angles_deg(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
-}  // namespace vo::test
+} // namespace vo::test

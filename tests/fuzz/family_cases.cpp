@@ -1,8 +1,8 @@
 #include "family_cases.h"
 
-#include <gtest/gtest.h>
-
 #include "mesh_checks.h"
+
+#include <gtest/gtest.h>
 
 namespace vo::test {
 
@@ -12,15 +12,22 @@ std::string FamilyCase::label() const {
     return s;
 }
 
-void PrintTo(const FamilyCase& c, std::ostream* os) { *os << c.label(); }
+void PrintTo(const FamilyCase& c, std::ostream* os) {
+    *os << c.label();
+}
 
 std::vector<FamilyCase> small_family_cases() {
     std::vector<FamilyCase> c = {
         {"carved", {{"nx", "4"}, {"ny", "3"}, {"nz", "3"}}},
-        {"carved", {{"nx", "4"}, {"ny", "4"}, {"nz", "3"}, {"pattern", "tunnels"},
-                    {"cell", "hex"}, {"stretch", "8"}}},
-        {"carved", {{"nx", "4"}, {"ny", "4"}, {"nz", "4"}, {"pattern", "cavities"},
-                    {"carve", "0.5"}}},
+        {"carved",
+         {{"nx", "4"},
+          {"ny", "4"},
+          {"nz", "3"},
+          {"pattern", "tunnels"},
+          {"cell", "hex"},
+          {"stretch", "8"}}},
+        {"carved",
+         {{"nx", "4"}, {"ny", "4"}, {"nz", "4"}, {"pattern", "cavities"}, {"carve", "0.5"}}},
         {"disconnected", {{"slots", "2"}, {"spheres", "1"}}},
         {"disconnected", {{"slots", "3"}, {"spheres", "0"}, {"empty", "0"}}},
         {"pixelgaps", {{"nx", "3"}, {"ny", "2"}, {"slabs", "3"}}},
@@ -86,4 +93,4 @@ TopologyReport check_family_topology(const Mesh& m) {
     return r;
 }
 
-}  // namespace vo::test
+} // namespace vo::test

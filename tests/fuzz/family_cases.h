@@ -1,14 +1,14 @@
 #pragma once
 // Small instances of the fuzzer's mesh families (carved, disconnected, pixelgaps, cyclic, stiff,
 // nonconvex) for the tests, the fingerprint of a mesh's arrays, and a Topology check.
+#include "mesh/mesh.h"
+#include "mesh/topology.h"
+
 #include <cstdint>
 #include <map>
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include "mesh/mesh.h"
-#include "mesh/topology.h"
 
 namespace vo::test {
 
@@ -33,4 +33,4 @@ bool same_arrays(const Mesh& a, const Mesh& b);
 // mesh_checks.h, a closed boundary. Returns the report.
 TopologyReport check_family_topology(const Mesh& m);
 
-}  // namespace vo::test
+} // namespace vo::test

@@ -1,13 +1,12 @@
 // The fuzzer's families (carved, disconnected, pixelgaps, cyclic, stiff, nonconvex): registry
 // entries, validity for Topology at several seeds, determinism, pinned fingerprints, truths.
-#include <gtest/gtest.h>
-
-#include <algorithm>
-
 #include "core/error.h"
 #include "families/registry.h"
 #include "family_cases.h"
 #include "mesh_checks.h"
+
+#include <algorithm>
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::families;
@@ -17,9 +16,11 @@ namespace {
 const std::vector<std::string> kNewFamilies = {"carved", "disconnected", "pixelgaps", "cyclic",
                                                "stiff"};
 
-bool has_family(const std::string& name) { return find_family(name) != nullptr; }
+bool has_family(const std::string& name) {
+    return find_family(name) != nullptr;
+}
 
-}  // namespace
+} // namespace
 
 TEST(NewFamilies, AreRegisteredWithDocumentedParameters) {
     for (const std::string& name : kNewFamilies) EXPECT_TRUE(has_family(name)) << name;

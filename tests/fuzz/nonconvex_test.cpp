@@ -32,10 +32,10 @@ TEST(Nonconvex, SurfacesAreClosedAndOutward) {
 
 TEST(Nonconvex, InsideTestKnowsTheHoles) {
     SurfaceSet torus = make_surfaces(SurfaceShape::torus, 8, 1);
-    EXPECT_EQ(inside_surfaces(torus, {0, 0.001, 0.002}), -1);  // the hole of the torus
+    EXPECT_EQ(inside_surfaces(torus, {0, 0.001, 0.002}), -1); // the hole of the torus
     EXPECT_EQ(inside_surfaces(torus, {0, 0, 50}), -1);
     SurfaceSet shells = make_surfaces(SurfaceShape::shells, 8, 1);
-    EXPECT_EQ(inside_surfaces(shells, {0.001, 0.002, 0.003}), 1);  // the core
+    EXPECT_EQ(inside_surfaces(shells, {0.001, 0.002, 0.003}), 1); // the core
     // The cavity (off the z axis: rays in the plane y = 0 run along grid edges, undecided).
     EXPECT_EQ(inside_surfaces(shells, shells.holes[0]), 0);
     EXPECT_EQ(inside_surfaces(shells, shells.holes[0] + Vec3{0.0013, 0.0007, 0}), -1);
@@ -50,10 +50,9 @@ TEST(Nonconvex, EveryShapeAndMesherIsValid) {
     for (const char* shape : {"torus", "tube", "blob", "shells"})
         for (const char* mesher : {"delaunay", "plc", "quality"}) {
             SCOPED_TRACE(std::string(shape) + " " + mesher);
-            Mesh m = generate("nonconvex",
-                              {{"shape", shape}, {"mesher", mesher}, {"resolution", "4"},
-                               {"points", "30"}},
-                              2);
+            Mesh m = generate(
+                "nonconvex",
+                {{"shape", shape}, {"mesher", mesher}, {"resolution", "4"}, {"points", "30"}}, 2);
             TopologyReport r = test::check_family_topology(m);
             EXPECT_GE(r.components, std::string(shape) == "shells" ? 2 : 1);
             EXPECT_FALSE(r.convex);
@@ -62,11 +61,11 @@ TEST(Nonconvex, EveryShapeAndMesherIsValid) {
 
 TEST(Nonconvex, QualityMeshesAreFiner) {
     std::map<std::string, std::string> p = {{"shape", "blob"}, {"resolution", "5"}};
-    Mesh plc = generate("nonconvex", {{"shape", "blob"}, {"resolution", "5"}, {"mesher", "plc"}}, 1);
-    Mesh q = generate("nonconvex",
-                      {{"shape", "blob"}, {"resolution", "5"}, {"mesher", "quality"},
-                       {"ratio", "1.4"}},
-                      1);
+    Mesh plc =
+        generate("nonconvex", {{"shape", "blob"}, {"resolution", "5"}, {"mesher", "plc"}}, 1);
+    Mesh q = generate(
+        "nonconvex",
+        {{"shape", "blob"}, {"resolution", "5"}, {"mesher", "quality"}, {"ratio", "1.4"}}, 1);
     EXPECT_GT(q.num_cells(), plc.num_cells());
 }
 

@@ -1,14 +1,13 @@
 // The `pixelgaps` family: exact rotation, exact gaps down to far below a pixel.
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <set>
-
 #include "core/error.h"
 #include "families/pixelgaps.h"
 #include "families/registry.h"
 #include "families/views.h"
 #include "family_cases.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <set>
 
 using namespace vo;
 using namespace vo::families;
@@ -22,8 +21,7 @@ PixelGapsParams small(uint64_t seed) {
 }
 
 // The exact world point of lattice point (i, j, k) of slab s, from the layout alone.
-Vec3 lattice_point(const PixelGapsLayout& l, const PixelGapsParams& p, int s, int i, int j,
-                   int k) {
+Vec3 lattice_point(const PixelGapsLayout& l, const PixelGapsParams& p, int s, int i, int j, int k) {
     const int64_t u = l.unit_cells, g = l.unit_gap, nz = int64_t(p.layers) * p.slabs;
     const int64_t x[3] = {u * i - u * p.nx / 2, u * j - u * p.ny / 2,
                           u * (s * p.layers + k) + g * s - (u * nz + g * (p.slabs - 1)) / 2};
@@ -41,7 +39,7 @@ struct Less {
     }
 };
 
-}  // namespace
+} // namespace
 
 TEST(PixelGaps, RotationIsExactlyOrthogonal) {
     for (uint64_t seed = 0; seed < 20; ++seed) {
@@ -56,7 +54,7 @@ TEST(PixelGaps, RotationIsExactlyOrthogonal) {
         int64_t det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
                       m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
                       m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-        EXPECT_EQ(det, l.norm * l.norm * l.norm);  // a proper rotation
+        EXPECT_EQ(det, l.norm * l.norm * l.norm); // a proper rotation
         EXPECT_GE(l.norm, 3);
     }
 }
@@ -91,7 +89,8 @@ TEST(PixelGaps, GapsAreExactTranslationsAlongTheNormal) {
         EXPECT_NEAR(length(shift), l.gap, 1e-15 + 1e-12 * l.gap);
         TopologyReport r = test::check_family_topology(m);
         EXPECT_EQ(r.components, p.slabs);
-        EXPECT_EQ(r.exterior_tris, 4 * p.nx * p.ny * p.slabs + 4 * (p.nx + p.ny) * p.layers * p.slabs);
+        EXPECT_EQ(r.exterior_tris,
+                  4 * p.nx * p.ny * p.slabs + 4 * (p.nx + p.ny) * p.layers * p.slabs);
     }
 }
 
@@ -114,17 +113,16 @@ TEST(PixelGaps, AxisOrientationIsTheIdentity) {
     EXPECT_EQ(l.norm, 1);
     EXPECT_EQ(l.normal, (Vec3{0, 0, 1}));
     Mesh m = make_pixelgaps(p);
-    for (const Vec3& q : m.points)  // the identity: x, y are multiples of half a cell
+    for (const Vec3& q : m.points) // the identity: x, y are multiples of half a cell
         for (int a = 0; a < 2; ++a) EXPECT_EQ(q[a] / 0.25, std::floor(q[a] / 0.25));
-    EXPECT_EQ(lattice_point(l, p, 0, 1, 0, 0) - lattice_point(l, p, 0, 0, 0, 0),
-              (Vec3{0.5, 0, 0}));
+    EXPECT_EQ(lattice_point(l, p, 0, 1, 0, 0) - lattice_point(l, p, 0, 0, 0, 0), (Vec3{0.5, 0, 0}));
 }
 
 TEST(PixelGaps, BadGapsAreUsageErrors) {
     PixelGapsParams p = small(1);
     p.gap = 17;
-    EXPECT_THROW(make_pixelgaps(p), UsageError);  // more than 16 cells
+    EXPECT_THROW(make_pixelgaps(p), UsageError); // more than 16 cells
     p.gap = 1e-10;
-    EXPECT_THROW(make_pixelgaps(p), UsageError);  // below the resolution
+    EXPECT_THROW(make_pixelgaps(p), UsageError); // below the resolution
     EXPECT_THROW(generate("pixelgaps", {{"slabs", "1"}}, 0), UsageError);
 }

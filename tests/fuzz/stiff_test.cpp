@@ -1,15 +1,14 @@
 // The `stiff` family: the dihedral angles, scales, offsets, ulp gaps and pixel coverage it claims.
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <set>
-
 #include "core/error.h"
+#include "exact_insphere.h"
 #include "families/registry.h"
 #include "families/stiff.h"
-#include "exact_insphere.h"
 #include "family_cases.h"
 #include "predicates/predicates.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <set>
 
 using namespace vo;
 using namespace vo::families;
@@ -28,7 +27,7 @@ StiffParams shape(StiffParams::Shape s, uint64_t seed) {
     return p;
 }
 
-}  // namespace
+} // namespace
 
 TEST(Stiff, SliverDihedralAnglesAreAsRequested) {
     for (double angle : {1e-4, 1e-3, 0.1, 10.0}) {
@@ -61,7 +60,7 @@ TEST(Stiff, ScaleAndOffsetAreExact) {
         StiffParams p = unit;
         p.scale = scale, p.ox = o.x, p.oy = o.y, p.oz = o.z;
         Mesh m = make_stiff(p);
-        const double s = scale > 1 ? 0x1.0p27 : 0x1.0p-27;  // the nearest powers of two
+        const double s = scale > 1 ? 0x1.0p27 : 0x1.0p-27; // the nearest powers of two
         ASSERT_EQ(m.points.size(), base.points.size());
         for (std::size_t i = 0; i < m.points.size(); ++i)
             ASSERT_EQ(m.points[i], base.points[i] * s + o) << i;
@@ -110,15 +109,17 @@ TEST(Stiff, CoplanarFacesAreUlpsApart) {
         ASSERT_EQ(l.shears.size(), 3u);
         for (int k = 0; k < p.count; ++k) {
             const double s = l.shears[k];
-            double top_a = -1, bottom_b = 3;  // of z - s x, which undoes the shear exactly
+            double top_a = -1, bottom_b = 3; // of z - s x, which undoes the shear exactly
             for (int block = 0; block < 2; ++block)
                 for (int64_t c = l.part_first_cell[2 * k + block];
                      c < l.part_first_cell[2 * k + block + 1]; ++c)
                     for (int32_t id : m.cell(static_cast<std::size_t>(c))) {
                         const Vec3& q = m.points[id];
                         double z = q.z - s * q.x;
-                        if (block == 0) top_a = std::max(top_a, z);
-                        else bottom_b = std::min(bottom_b, z);
+                        if (block == 0)
+                            top_a = std::max(top_a, z);
+                        else
+                            bottom_b = std::min(bottom_b, z);
                     }
             EXPECT_EQ(top_a, 1.0);
             EXPECT_EQ(bottom_b, 1.0 + ulps * 0x1.0p-52);
@@ -146,9 +147,9 @@ TEST(Stiff, CoplanarBlocksLieExactlyOnEitherSideOfTheTopPlane) {
                 for (int32_t id : m.cell(static_cast<std::size_t>(cell))) {
                     Sign side = orient3d(a, b, c, m.points[id], ctx);
                     if (block == 0) {
-                        EXPECT_NE(side, up);  // on the plane or below
+                        EXPECT_NE(side, up); // on the plane or below
                     } else {
-                        EXPECT_EQ(side, up);  // strictly above, by one ulp at least
+                        EXPECT_EQ(side, up); // strictly above, by one ulp at least
                     }
                 }
     }
@@ -169,7 +170,7 @@ TEST(Stiff, TinyCellsCoverNoPixelCentre) {
                 Ray r = cam.pixel_ray(i, j);
                 ASSERT_EQ(r.dir, (Vec3{0, 0, -1}));
                 double kx = r.origin.x / px - 0.5, ky = r.origin.y / px - 0.5;
-                ASSERT_EQ(kx, std::floor(kx));  // pixel centres at (k + 1/2) pixel
+                ASSERT_EQ(kx, std::floor(kx)); // pixel centres at (k + 1/2) pixel
                 ASSERT_EQ(ky, std::floor(ky));
                 for (int c = 0; c < p.count; ++c) {
                     Bounds3 b;
@@ -181,11 +182,12 @@ TEST(Stiff, TinyCellsCoverNoPixelCentre) {
                 in_block += r.origin.x < 0 && r.origin.x > -10 * px && r.origin.y > 0 &&
                             r.origin.y < 8 * px;
             }
-        EXPECT_GT(in_block, 30);  // the ordinary block does cover pixel centres
-        GroundTruth t = generate_case("stiff", {{"shape", "tiny"}, {"count", "12"},
-                                                {"scale", scale == 1 ? "1" : "1e-8"}},
-                                      9)
-                            .truth;
+        EXPECT_GT(in_block, 30); // the ordinary block does cover pixel centres
+        GroundTruth t =
+            generate_case(
+                "stiff", {{"shape", "tiny"}, {"count", "12"}, {"scale", scale == 1 ? "1" : "1e-8"}},
+                9)
+                .truth;
         ASSERT_EQ(t.notable_views.size(), 1u);
         EXPECT_EQ(view_to_json(t.notable_views[0].view), view_to_json(v));
     }

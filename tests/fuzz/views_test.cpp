@@ -1,9 +1,5 @@
 // The view generators (fuzz/families/views.h): each stated property, re-checked exactly from the
 // View through Camera::pixel_ray and the exact predicates.
-#include <gtest/gtest.h>
-
-#include <cmath>
-
 #include "core/error.h"
 #include "families/carved.h"
 #include "families/pixelgaps.h"
@@ -11,6 +7,9 @@
 #include "families/views.h"
 #include "mesh_checks.h"
 #include "predicates/predicates.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::families;
@@ -41,7 +40,7 @@ void for_face_triangles(const Mesh& m, Fn&& fn) {
     }
 }
 
-}  // namespace
+} // namespace
 
 TEST(Views, LatticeViewRaysAreOnTheLattice) {
     Mesh m = carved_mesh();
@@ -53,7 +52,7 @@ TEST(Views, LatticeViewRaysAreOnTheLattice) {
                 Vec3 f{};
                 f[axis] = sign;
                 ASSERT_EQ(cam.forward(), f);
-                EXPECT_EQ(v.width & (v.width - 1), 0);  // powers of two
+                EXPECT_EQ(v.width & (v.width - 1), 0); // powers of two
                 EXPECT_EQ(v.height & (v.height - 1), 0);
                 for (int j = 0; j < v.height; j += 3)
                     for (int i = 0; i < v.width; i += 3) {
@@ -69,7 +68,7 @@ TEST(Views, LatticeViewRaysAreOnTheLattice) {
                     }
             }
     EXPECT_THROW(lattice_view(m.bounds(), 2, 1, 0.3, 0), UsageError);
-    EXPECT_THROW(lattice_view(m.bounds(), 2, 1, 0x1.0p-20, 0), UsageError);  // too many pixels
+    EXPECT_THROW(lattice_view(m.bounds(), 2, 1, 0x1.0p-20, 0), UsageError); // too many pixels
 }
 
 TEST(Views, LatticeRaysRunAlongGridEdgesAndThroughVertices) {
@@ -90,7 +89,7 @@ TEST(Views, LatticeRaysRunAlongGridEdgesAndThroughVertices) {
                     break;
                 }
         }
-    EXPECT_EQ(on_vertices, 16);  // the 4 x 4 vertex columns
+    EXPECT_EQ(on_vertices, 16); // the 4 x 4 vertex columns
 }
 
 TEST(Views, AxisViewIsExactlyAlongTheAxis) {
@@ -154,7 +153,7 @@ TEST(Views, CentreRayPassesExactlyThroughTheVertex) {
             Vec3 dir{};
             dir[axis] = -1;
             ASSERT_EQ(r.dir, dir);
-            double t = r.origin[axis] - q[axis];  // exact: the eye is q + t e_axis
+            double t = r.origin[axis] - q[axis]; // exact: the eye is q + t e_axis
             EXPECT_GT(t, 0);
             EXPECT_EQ(r.origin + t * r.dir, q) << nv.guarantee;
         }

@@ -1,13 +1,13 @@
 #include "families/nonconvex/nonconvex.h"
 
-#include <algorithm>
-
 #include "core/error.h"
 #include "families/build.h"
 #include "families/detmath.h"
 #include "families/rng.h"
 #include "families/tetgen/tetgen_run.h"
 #include "predicates/predicates.h"
+
+#include <algorithm>
 
 namespace vo::families {
 
@@ -22,16 +22,38 @@ const char* kMeshers[] = {"delaunay", "plc", "quality"};
 std::vector<ParamSpec> nonconvex_specs() {
     using T = ParamType;
     return {
-        {"shape", T::choice, "blob",
-         "torus, tube (bent), blob (star-shaped with deep valleys) or shells (cavity and core)", 0,
-         0, false, {"torus", "tube", "blob", "shells"}},
-        {"mesher", T::choice, "delaunay",
-         "delaunay (carved Delaunay of points: acyclic), plc (TetGen p) or quality (TetGen pq)", 0,
-         0, false, {"delaunay", "plc", "quality"}},
-        {"resolution", T::integer, "8", "surface grid resolution (about 2 r^2 triangles)", 4, 64,
-         false, {}},
-        {"points", T::integer, "150", "delaunay: random points inside the surfaces", 0, 100000,
-         false, {}},
+        {"shape",
+         T::choice,
+         "blob",
+         "torus, tube (bent), blob (star-shaped with deep valleys) or shells (cavity and core)",
+         0,
+         0,
+         false,
+         {"torus", "tube", "blob", "shells"}},
+        {"mesher",
+         T::choice,
+         "delaunay",
+         "delaunay (carved Delaunay of points: acyclic), plc (TetGen p) or quality (TetGen pq)",
+         0,
+         0,
+         false,
+         {"delaunay", "plc", "quality"}},
+        {"resolution",
+         T::integer,
+         "8",
+         "surface grid resolution (about 2 r^2 triangles)",
+         4,
+         64,
+         false,
+         {}},
+        {"points",
+         T::integer,
+         "150",
+         "delaunay: random points inside the surfaces",
+         0,
+         100000,
+         false,
+         {}},
         {"ratio", T::real, "2", "quality: TetGen's radius-edge ratio bound", 1.2, 4, false, {}},
     };
 }
@@ -142,10 +164,12 @@ GroundTruth nonconvex_truth(const ParamValues& v, uint64_t, const Mesh&) {
     return {Acyclicity::acyclic,
             "a subset of TetGen's Delaunay tetrahedralization of points in general position "
             "(jittered): every tetrahedron's circumsphere is empty of all the points",
-            {}, {}, {}};
+            {},
+            {},
+            {}};
 }
 
-}  // namespace
+} // namespace
 
 int inside_surfaces(const SurfaceSet& s, const Vec3& q) {
     ExactContext ctx;
@@ -161,14 +185,14 @@ int inside_surfaces(const SurfaceSet& s, const Vec3& q) {
             int n = to_int(orient2d(A, B, C, ctx));
             int e[3] = {to_int(orient2d(A, B, Q, ctx)), to_int(orient2d(B, C, Q, ctx)),
                         to_int(orient2d(C, A, Q, ctx))};
-            if (n == 0) {  // edge-on to the ray: undecided only when q's line meets it
+            if (n == 0) { // edge-on to the ray: undecided only when q's line meets it
                 if (e[0] == 0 || e[1] == 0 || e[2] == 0) return 0;
                 continue;
             }
             bool outside = e[0] == -n || e[1] == -n || e[2] == -n;
             if (outside) continue;
             bool on_edge = e[0] == 0 || e[1] == 0 || e[2] == 0;
-            int o = to_int(orient3d(a, b, c, q, ctx));  // the plane is hit at t > 0 iff o = -n
+            int o = to_int(orient3d(a, b, c, q, ctx)); // the plane is hit at t > 0 iff o = -n
             if (o == 0) return 0;
             if (o == n) continue;
             if (on_edge) return 0;
@@ -189,8 +213,8 @@ Mesh make_nonconvex(const NonconvexParams& p, const Limits& limits) {
                         limits);
         out = run_tetgen(kName, in, "", limits.max_points);
         for (const auto& t : out.tets) {
-            Vec3 g = 0.25 * (out.points[t[0]] + out.points[t[1]] + out.points[t[2]] +
-                             out.points[t[3]]);
+            Vec3 g =
+                0.25 * (out.points[t[0]] + out.points[t[1]] + out.points[t[2]] + out.points[t[3]]);
             keep.push_back(inside_surfaces(set, g) == 1);
         }
     } else {
@@ -230,4 +254,4 @@ FamilyInfo nonconvex_family() {
     return f;
 }
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -1,12 +1,12 @@
 #pragma once
 // `nonconvex`: random closed surfaces (OpenMesh) tetrahedralized with TetGen. Built only with
 // both (VISORDER_HAVE_TETGEN and VISORDER_HAVE_OPENMESH).
-#include <cstdint>
-
 #include "core/limits.h"
 #include "families/openmesh/surfaces.h"
 #include "families/registry.h"
 #include "mesh/mesh.h"
+
+#include <cstdint>
 
 namespace vo::families {
 
@@ -28,7 +28,7 @@ struct NonconvexParams {
     int resolution = 8;
     int points = 150;
     double ratio = 2;
-    uint64_t seed = 0;  // the surface's shape, the jitter and the inner points
+    uint64_t seed = 0; // the surface's shape, the jitter and the inner points
 };
 
 // Deterministic. Throws UsageError for bad parameters and TetGen failures, ResourceError beyond
@@ -41,4 +41,4 @@ int inside_surfaces(const SurfaceSet& s, const Vec3& q);
 
 FamilyInfo nonconvex_family();
 
-}  // namespace vo::families
+} // namespace vo::families

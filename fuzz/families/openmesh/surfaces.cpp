@@ -1,10 +1,10 @@
 #include "families/openmesh/surfaces.h"
 
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-
 #include "core/check.h"
 #include "families/detmath.h"
 #include "families/rng.h"
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 namespace vo::families {
 
@@ -15,8 +15,7 @@ using OMesh = OpenMesh::TriMesh_ArrayKernelT<>;
 // Approximate signed volume (six times) of a closed triangulated surface.
 double volume6(const Surface& s) {
     double v = 0;
-    for (const auto& t : s.tris)
-        v += dot(s.points[t[0]], cross(s.points[t[1]], s.points[t[2]]));
+    for (const auto& t : s.tris) v += dot(s.points[t[0]], cross(s.points[t[1]], s.points[t[2]]));
     return v;
 }
 
@@ -98,7 +97,7 @@ Surface tube(int res, Rng& rng) {
         }
     }
     grid_tris(s, ns, nv, false, [&](int i, int j) { return static_cast<int32_t>(i * nv + j); });
-    for (int end = 0; end < 2; ++end) {  // flat caps: fans to the section centres
+    for (int end = 0; end < 2; ++end) { // flat caps: fans to the section centres
         double t = end, sa, ca;
         det_sincos(arc * t, sa, ca);
         int32_t c = static_cast<int32_t>(s.points.size());
@@ -106,8 +105,10 @@ Surface tube(int res, Rng& rng) {
         int row = end == 0 ? 0 : ns - 1;
         for (int j = 0; j < nv; ++j) {
             int32_t a = row * nv + j, b = row * nv + (j + 1) % nv;
-            if (end == 0) s.tris.push_back({c, b, a});
-            else s.tris.push_back({c, a, b});
+            if (end == 0)
+                s.tris.push_back({c, b, a});
+            else
+                s.tris.push_back({c, a, b});
         }
     }
     return s;
@@ -173,7 +174,7 @@ Surface radial_surface(const std::vector<Vec3>& dirs, int nlat, int nlon, R r) {
     return s;
 }
 
-}  // namespace
+} // namespace
 
 SurfaceSet make_surfaces(SurfaceShape shape, int resolution, uint64_t seed) {
     VO_CHECK(resolution >= 3);
@@ -182,10 +183,15 @@ SurfaceSet make_surfaces(SurfaceShape shape, int resolution, uint64_t seed) {
     const int nlat = resolution, nlon = 2 * resolution;
     const std::vector<Vec3> dirs = sphere_dirs(nlat, nlon);
     switch (shape) {
-    case SurfaceShape::torus: set.surfaces.push_back(through_openmesh(torus(resolution, rng))); break;
-    case SurfaceShape::tube: set.surfaces.push_back(through_openmesh(tube(resolution, rng))); break;
+    case SurfaceShape::torus:
+        set.surfaces.push_back(through_openmesh(torus(resolution, rng)));
+        break;
+    case SurfaceShape::tube:
+        set.surfaces.push_back(through_openmesh(tube(resolution, rng)));
+        break;
     case SurfaceShape::blob:
-        set.surfaces.push_back(through_openmesh(radial_surface(dirs, nlat, nlon, random_radial(rng))));
+        set.surfaces.push_back(
+            through_openmesh(radial_surface(dirs, nlat, nlon, random_radial(rng))));
         break;
     case SurfaceShape::shells: {
         Radial outer = random_radial(rng);
@@ -197,7 +203,7 @@ SurfaceSet make_surfaces(SurfaceShape shape, int resolution, uint64_t seed) {
         set.surfaces.push_back(through_openmesh(radial_surface(dirs, nlat, nlon, outer)));
         set.surfaces.push_back(through_openmesh(radial_surface(dirs, nlat, nlon, inner)));
         set.surfaces.push_back(through_openmesh(radial_surface(dirs, nlat, nlon, core)));
-        const Vec3 north{0, 0, 1};  // a vertex direction: the cavity spans (core, inner) there
+        const Vec3 north{0, 0, 1}; // a vertex direction: the cavity spans (core, inner) there
         set.holes.push_back(0.5 * (core(north) + inner(north)) * north);
         break;
     }
@@ -205,4 +211,4 @@ SurfaceSet make_surfaces(SurfaceShape shape, int resolution, uint64_t seed) {
     return set;
 }
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -4,25 +4,25 @@
 // and no halfedge may stay on a boundary), returned as plain arrays. Compiled only with
 // VISORDER_HAVE_OPENMESH. Coordinates come from the portable sine (detmath.h) and rng.h, so the
 // surfaces are the same on every platform.
+#include "core/vec.h"
+
 #include <array>
 #include <cstdint>
 #include <vector>
-
-#include "core/vec.h"
 
 namespace vo::families {
 
 struct Surface {
     std::vector<Vec3> points;
-    std::vector<std::array<int32_t, 3>> tris;  // outward (positive enclosed volume)
+    std::vector<std::array<int32_t, 3>> tris; // outward (positive enclosed volume)
 };
 
 enum class SurfaceShape : uint8_t { torus, tube, blob, shells };
 
 struct SurfaceSet {
-    std::vector<Surface> surfaces;  // disjoint; a point is inside the solid when a ray from it
-                                    // crosses them an odd number of times
-    std::vector<Vec3> holes;        // a point strictly inside each empty cavity
+    std::vector<Surface> surfaces; // disjoint; a point is inside the solid when a ray from it
+                                   // crosses them an odd number of times
+    std::vector<Vec3> holes;       // a point strictly inside each empty cavity
 };
 
 // torus: a torus with a wavy tube radius. tube: a tube bent along 200..300 degrees of a rising
@@ -33,4 +33,4 @@ struct SurfaceSet {
 // triangles per surface). Deterministic in the seed.
 SurfaceSet make_surfaces(SurfaceShape shape, int resolution, uint64_t seed);
 
-}  // namespace vo::families
+} // namespace vo::families

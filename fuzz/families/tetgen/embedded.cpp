@@ -1,10 +1,10 @@
 // The embedded variant of `cyclic`: a ring of tetrahedral sticks inside a box filled by TetGen.
-#include <cmath>
-
 #include "families/build.h"
 #include "families/cyclic_embedded.h"
 #include "families/detmath.h"
 #include "families/tetgen/tetgen_run.h"
+
+#include <cmath>
 
 namespace vo::families {
 
@@ -48,7 +48,7 @@ TetgenInput plc_of(const Mesh& sticks, double margin) {
     return in;
 }
 
-}  // namespace
+} // namespace
 
 Mesh make_embedded_cycle(const CyclicParams& p, const Limits& limits) {
     Mesh sticks = make_sticks(p.sticks, limits);
@@ -73,4 +73,4 @@ Mesh make_embedded_cycle(const CyclicParams& p, const Limits& limits) {
     return m;
 }
 
-}  // namespace vo::families
+} // namespace vo::families

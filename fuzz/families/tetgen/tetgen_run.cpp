@@ -1,12 +1,11 @@
 #include "families/tetgen/tetgen_run.h"
 
-#include <tetgen.h>
-
-#include <algorithm>
-
 #include "core/check.h"
 #include "core/error.h"
 #include "predicates/predicates.h"
+
+#include <algorithm>
+#include <tetgen.h>
 
 namespace vo::families {
 
@@ -45,12 +44,18 @@ void fill_holes(tetgenio& io, const std::vector<Vec3>& holes) {
 
 std::string failure_text(int code) {
     switch (code) {
-    case 2: return "internal error";
-    case 3: return "the input surface intersects itself";
-    case 4: return "a very small input feature size was detected";
-    case 5: return "two very close input facets were detected";
-    case 10: return "an input error was detected";
-    default: return "error code " + std::to_string(code);
+    case 2:
+        return "internal error";
+    case 3:
+        return "the input surface intersects itself";
+    case 4:
+        return "a very small input feature size was detected";
+    case 5:
+        return "two very close input facets were detected";
+    case 10:
+        return "an input error was detected";
+    default:
+        return "error code " + std::to_string(code);
     }
 }
 
@@ -99,8 +104,7 @@ void check_input(const std::string& family, const TetgenInput& in) {
 TetgenOutput collect(const std::string& family, const TetgenInput& in, tetgenio& out,
                      uint64_t max_points) {
     if (out.numberofpoints == 0 || out.numberoftetrahedra == 0)
-        throw UsageError("gen " + family +
-                         ": TetGen made no tetrahedra (is the surface closed?)");
+        throw UsageError("gen " + family + ": TetGen made no tetrahedra (is the surface closed?)");
     if (static_cast<uint64_t>(out.numberofpoints) > max_points)
         throw ResourceError("gen " + family + ": TetGen made " +
                             std::to_string(out.numberofpoints) + " points, more than the limit " +
@@ -126,7 +130,7 @@ TetgenOutput collect(const std::string& family, const TetgenInput& in, tetgenio&
     return r;
 }
 
-}  // namespace
+} // namespace
 
 TetgenOutput run_tetgen(const std::string& family, const TetgenInput& in,
                         const std::string& switches, uint64_t max_points) {
@@ -147,4 +151,4 @@ TetgenOutput run_tetgen(const std::string& family, const TetgenInput& in,
     return collect(family, in, tout, max_points);
 }
 
-}  // namespace vo::families
+} // namespace vo::families

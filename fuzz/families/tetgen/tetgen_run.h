@@ -2,12 +2,12 @@
 // A thin wrapper around TetGen's library (Si 2015, tetgen.h): piecewise linear complexes or point
 // sets in, tetrahedra out, every tetrahedron positively oriented (exact orient3d), TetGen's
 // `throw int` failures turned into clear errors. Compiled only with VISORDER_HAVE_TETGEN.
+#include "core/vec.h"
+
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include "core/vec.h"
 
 namespace vo::families {
 
@@ -16,13 +16,13 @@ struct TetgenInput {
     // One polygon per facet (ids into points); empty for a point set (Delaunay
     // tetrahedralization of the points, no 'p' switch).
     std::vector<std::vector<int32_t>> facets;
-    std::vector<Vec3> holes;  // a point strictly inside each hole of the PLC
+    std::vector<Vec3> holes; // a point strictly inside each hole of the PLC
 };
 
 struct TetgenOutput {
-    std::vector<Vec3> points;  // the input points first, in order, then Steiner points
+    std::vector<Vec3> points; // the input points first, in order, then Steiner points
     std::vector<std::array<int32_t, 4>> tets;
-    int64_t zero_volume = 0;  // tetrahedra TetGen returned with zero volume (kept as they are)
+    int64_t zero_volume = 0; // tetrahedra TetGen returned with zero volume (kept as they are)
 };
 
 // Runs TetGen with `switches` ("Qz" is always added: quiet, zero-based). Deterministic (TetGen
@@ -37,4 +37,4 @@ struct TetgenOutput {
 TetgenOutput run_tetgen(const std::string& family, const TetgenInput& in,
                         const std::string& switches, uint64_t max_points);
 
-}  // namespace vo::families
+} // namespace vo::families
