@@ -8,6 +8,7 @@
 #include "predicates/predicates.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace vo::families {
 
@@ -94,7 +95,8 @@ Bounds3 bounds_of(const SurfaceSet& s) {
 }
 
 // The delaunay mesher's points: jittered surface vertices, then random points inside.
-std::vector<Vec3> delaunay_points(const NonconvexParams& p, const SurfaceSet& set) {
+std::vector<Vec3> delaunay_points(const NonconvexParams& p, const SurfaceSet& set,
+                                  const SurfaceInsideTest& inside) {
     Rng rng(p.seed, 61);
     const Bounds3 box = bounds_of(set);
     const double eps = 1e-4 * box.diagonal();
@@ -109,7 +111,7 @@ std::vector<Vec3> delaunay_points(const NonconvexParams& p, const SurfaceSet& se
     while (accepted < p.points && tries++ < 64 * int64_t(p.points) + 1000) {
         Vec3 q{rng.uniform(box.lo.x, box.hi.x), rng.uniform(box.lo.y, box.hi.y),
                rng.uniform(box.lo.z, box.hi.z)};
-        if (inside_surfaces(set, q) == 1) pts.push_back(q), ++accepted;
+        if (inside(q) == 1) pts.push_back(q), ++accepted;
     }
     return pts;
 }
@@ -171,34 +173,77 @@ GroundTruth nonconvex_truth(const ParamValues& v, uint64_t, const Mesh&) {
 
 } // namespace
 
-int inside_surfaces(const SurfaceSet& s, const Vec3& q) {
+SurfaceInsideTest::SurfaceInsideTest(const SurfaceSet& s) {
+    Bounds3 box;
+    for (const Surface& f : s.surfaces)
+        for (const auto& t : f.tris) {
+            tris_.push_back({f.points[t[0]], f.points[t[1]], f.points[t[2]]});
+            for (int k = 0; k < 3; ++k) box.extend(f.points[t[k]]);
+        }
+    n_ = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(tris_.size()) / 2)));
+    y0_ = box.lo.y, z0_ = box.lo.z;
+    hy_ = std::max((box.hi.y - box.lo.y) / n_, 1e-300);
+    hz_ = std::max((box.hi.z - box.lo.z) / n_, 1e-300);
+    std::vector<std::vector<int32_t>> buckets(static_cast<std::size_t>(n_) * n_);
+    for (std::size_t t = 0; t < tris_.size(); ++t) {
+        const Tri& r = tris_[t];
+        int y1 = bucket_y(std::min({r.a.y, r.b.y, r.c.y})),
+            y2 = bucket_y(std::max({r.a.y, r.b.y, r.c.y}));
+        int z1 = bucket_z(std::min({r.a.z, r.b.z, r.c.z})),
+            z2 = bucket_z(std::max({r.a.z, r.b.z, r.c.z}));
+        for (int z = z1; z <= z2; ++z)
+            for (int y = y1; y <= y2; ++y)
+                buckets[static_cast<std::size_t>(z) * n_ + y].push_back(static_cast<int32_t>(t));
+    }
+    start_.push_back(0);
+    for (const auto& b : buckets) {
+        items_.insert(items_.end(), b.begin(), b.end());
+        start_.push_back(static_cast<int64_t>(items_.size()));
+    }
+}
+
+// Monotone in y (and z), so a bounding box containing q's (y, z) covers q's bucket.
+int SurfaceInsideTest::bucket_y(double y) const {
+    return std::clamp(static_cast<int>(std::floor((y - y0_) / hy_)), 0, n_ - 1);
+}
+int SurfaceInsideTest::bucket_z(double z) const {
+    return std::clamp(static_cast<int>(std::floor((z - z0_) / hz_)), 0, n_ - 1);
+}
+
+int SurfaceInsideTest::operator()(const Vec3& q) const {
     ExactContext ctx;
     int crossings = 0;
     const Vec2 Q{q.y, q.z};
-    for (const Surface& f : s.surfaces)
-        for (const auto& t : f.tris) {
-            const Vec3 &a = f.points[t[0]], &b = f.points[t[1]], &c = f.points[t[2]];
-            if (q.y < std::min({a.y, b.y, c.y}) || q.y > std::max({a.y, b.y, c.y}) ||
-                q.z < std::min({a.z, b.z, c.z}) || q.z > std::max({a.z, b.z, c.z}))
-                continue;
-            const Vec2 A{a.y, a.z}, B{b.y, b.z}, C{c.y, c.z};
-            int n = to_int(orient2d(A, B, C, ctx));
-            int e[3] = {to_int(orient2d(A, B, Q, ctx)), to_int(orient2d(B, C, Q, ctx)),
-                        to_int(orient2d(C, A, Q, ctx))};
-            if (n == 0) { // edge-on to the ray: undecided only when q's line meets it
-                if (e[0] == 0 || e[1] == 0 || e[2] == 0) return 0;
-                continue;
-            }
-            bool outside = e[0] == -n || e[1] == -n || e[2] == -n;
-            if (outside) continue;
-            bool on_edge = e[0] == 0 || e[1] == 0 || e[2] == 0;
-            int o = to_int(orient3d(a, b, c, q, ctx)); // the plane is hit at t > 0 iff o = -n
-            if (o == 0) return 0;
-            if (o == n) continue;
-            if (on_edge) return 0;
-            ++crossings;
+    const std::size_t b = static_cast<std::size_t>(bucket_z(q.z)) * n_ + bucket_y(q.y);
+    for (int64_t k = start_[b]; k < start_[b + 1]; ++k) {
+        const Tri& t = tris_[static_cast<std::size_t>(items_[k])];
+        const Vec3 &a = t.a, &bb = t.b, &c = t.c;
+        if (q.y < std::min({a.y, bb.y, c.y}) || q.y > std::max({a.y, bb.y, c.y}) ||
+            q.z < std::min({a.z, bb.z, c.z}) || q.z > std::max({a.z, bb.z, c.z}) ||
+            q.x > std::max({a.x, bb.x, c.x}))
+            continue;
+        const Vec2 A{a.y, a.z}, B{bb.y, bb.z}, C{c.y, c.z};
+        int n = to_int(orient2d(A, B, C, ctx));
+        int e[3] = {to_int(orient2d(A, B, Q, ctx)), to_int(orient2d(B, C, Q, ctx)),
+                    to_int(orient2d(C, A, Q, ctx))};
+        if (n == 0) { // edge-on to the ray: undecided only when q's line meets it
+            if (e[0] == 0 || e[1] == 0 || e[2] == 0) return 0;
+            continue;
         }
+        bool outside = e[0] == -n || e[1] == -n || e[2] == -n;
+        if (outside) continue;
+        bool on_edge = e[0] == 0 || e[1] == 0 || e[2] == 0;
+        int o = to_int(orient3d(a, bb, c, q, ctx)); // the plane is hit at t > 0 iff o = -n
+        if (o == 0) return 0;
+        if (o == n) continue;
+        if (on_edge) return 0;
+        ++crossings;
+    }
     return crossings % 2 ? 1 : -1;
+}
+
+int inside_surfaces(const SurfaceSet& s, const Vec3& q) {
+    return SurfaceInsideTest(s)(q);
 }
 
 Mesh make_nonconvex(const NonconvexParams& p, const Limits& limits) {
@@ -207,15 +252,16 @@ Mesh make_nonconvex(const NonconvexParams& p, const Limits& limits) {
     TetgenOutput out;
     std::vector<uint8_t> keep;
     if (p.mesher == Mesher::delaunay) {
+        const SurfaceInsideTest inside(set);
         TetgenInput in;
-        in.points = delaunay_points(p, set);
+        in.points = delaunay_points(p, set, inside);
         check_mesh_size(kName, in.points.size(), 8 * in.points.size(), 32 * in.points.size(),
                         limits);
         out = run_tetgen(kName, in, "", limits.max_points);
         for (const auto& t : out.tets) {
             Vec3 g =
                 0.25 * (out.points[t[0]] + out.points[t[1]] + out.points[t[2]] + out.points[t[3]]);
-            keep.push_back(inside_surfaces(set, g) == 1);
+            keep.push_back(inside(g) == 1);
         }
     } else {
         std::string sw = p.mesher == Mesher::plc ? "p" : "pq" + format_number(p.ratio);

@@ -7,6 +7,7 @@
 #include "mesh/mesh.h"
 
 #include <cstdint>
+#include <vector>
 
 namespace vo::families {
 
@@ -35,8 +36,28 @@ struct NonconvexParams {
 // `limits`.
 Mesh make_nonconvex(const NonconvexParams& p, const Limits& limits = default_limits());
 
-// Exact: whether q is inside the solid bounded by the surfaces (+1), outside (-1) or undecided
-// (0: the ray from q along +x meets an edge, a vertex or a triangle's plane at q).
+// Exact: whether a point q is inside the solid bounded by the surfaces (+1), outside (-1) or
+// undecided (0: the ray from q along +x meets an edge or a vertex, or q lies on a triangle): the
+// parity of the ray's crossings, each decided by orient2d in the (y, z) plane and orient3d.
+// Triangles are bucketed by their (y, z) bounding boxes on a grid (conservatively, so only the
+// work, not the answer, depends on it).
+class SurfaceInsideTest {
+  public:
+    explicit SurfaceInsideTest(const SurfaceSet& s);
+    int operator()(const Vec3& q) const;
+
+  private:
+    struct Tri {
+        Vec3 a, b, c;
+    };
+    std::vector<Tri> tris_;
+    std::vector<int64_t> start_; // CSR over the buckets
+    std::vector<int32_t> items_;
+    double y0_ = 0, z0_ = 0, hy_ = 1, hz_ = 1;
+    int n_ = 1;
+    int bucket_y(double y) const;
+    int bucket_z(double z) const;
+};
 int inside_surfaces(const SurfaceSet& s, const Vec3& q);
 
 FamilyInfo nonconvex_family();
