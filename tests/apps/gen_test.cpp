@@ -13,6 +13,14 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& small_cases
         {"helix", {"--cells", "2000"}},
         {"sticks", {"--count", "4", "--cell", "tet"}},
         {"spheres", {"--count", "2", "--longitudes", "6", "--latitudes", "3", "--layers", "1"}},
+        {"carved", {"--nx", "3", "--ny", "3", "--nz", "2"}},
+        {"disconnected", {"--slots", "2"}},
+        {"pixelgaps", {"--nx", "2", "--ny", "2", "--slabs", "2"}},
+        {"cyclic", {"--count", "4"}},
+        {"stiff", {"--shape", "coplanar", "--count", "1"}},
+#if defined(VISORDER_HAVE_TETGEN) && defined(VISORDER_HAVE_OPENMESH)
+        {"nonconvex", {"--resolution", "4", "--points", "20"}},
+#endif
     };
     return cases;
 }
