@@ -1,10 +1,11 @@
 # oracle/: the Embree ray-per-pixel oracle (exact coverage and depth order per pixel), its CGAL
 # exact constructions (exact_cgal.cpp, the one CGAL translation unit here) and verify helpers.
 set(VISORDER_ORACLE_SOURCES cell_table.cpp cell_clip.cpp cell_clip_general.cpp embree_scene.cpp
-    oracle.cpp oracle_image.cpp pixel_lists.cpp verify.cpp verification.cpp exact_cgal.cpp)
+    oracle.cpp oracle_image.cpp pixel_lists.cpp verify.cpp verification.cpp exact_cgal.cpp
+    bench_runner.cpp)
 add_library(visorder_oracle STATIC ${VISORDER_ORACLE_SOURCES})
 target_include_directories(visorder_oracle PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(visorder_oracle PUBLIC visorder::mesh visorder::view visorder::render embree
+target_link_libraries(visorder_oracle PUBLIC visorder::mesh visorder::view visorder::render visorder::sort embree
                       PRIVATE ${VISORDER_GMP} Threads::Threads)
 visorder_target_warnings(visorder_oracle)
 target_include_directories(visorder_oracle PRIVATE ${VISORDER_CGAL_INCLUDE})
