@@ -17,3 +17,9 @@ if(TARGET visorder_sort AND TARGET visorder_families)
   visorder_bench_program(sort SOURCES sort_bench.cpp DEPS visorder::sort visorder_families)
   target_include_directories(bench_sort PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
+
+if(TARGET visorder_oracle AND TARGET visorder_families)
+  visorder_bench_program(render_oracle SOURCES render_oracle_bench.cpp
+                         DEPS visorder_oracle visorder::sort visorder_families)
+  target_include_directories(bench_render_oracle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
