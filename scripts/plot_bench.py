@@ -22,20 +22,23 @@ VENV = os.path.expanduser("~/.cache/visorder-venv")
 
 
 def ensure_matplotlib():
+    """Makes `import matplotlib` work: the system's, or the venv's (created on first use), whose
+    site-packages joins sys.path (same interpreter, so no re-exec: callers keep their state)."""
     try:
         import matplotlib  # noqa: F401
         return
     except ImportError:
         pass
     py = os.path.join(VENV, "bin", "python")
-    if os.path.realpath(sys.executable) == os.path.realpath(py) or os.environ.get("VISORDER_VENV_REEXEC"):
-        sys.exit("plot_bench: matplotlib is missing from %s (pip install matplotlib failed?)" % VENV)
     if not os.path.exists(py):
         print("plot_bench: creating %s with matplotlib (once)" % VENV, file=sys.stderr)
         subprocess.check_call([sys.executable, "-m", "venv", VENV])
-    subprocess.check_call([py, "-m", "pip", "install", "--quiet", "matplotlib"])
-    env = dict(os.environ, VISORDER_VENV_REEXEC="1")
-    os.execve(py, [py] + sys.argv, env)
+    site = subprocess.check_output([py, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+                                   text=True).strip()
+    if not os.path.isdir(os.path.join(site, "matplotlib")):
+        subprocess.check_call([py, "-m", "pip", "install", "--quiet", "matplotlib"])
+    sys.path.insert(0, site)
+    import matplotlib  # noqa: F401,F811
 
 
 def read_rows(path, metric):
@@ -69,7 +72,7 @@ def plot(rows, out, metric, title):
         for r in pts:
             text = r["method"]
             if r["error"] == 0:
-                text += " (exact: 0)"
+                text += " (error 0)"
             if kind == "sorter" and r["violations"] not in ("", "0"):
                 text += " [%s px]" % r["violations"]
             ax.annotate(text, (r["time"], max(r["error"], floor)), textcoords="offset points",
