@@ -1,0 +1,180 @@
+#!/usr/bin/env python3
+"""VTK's visibility sort and unstructured-grid volume mappers on one mesh and view (run by run.sh).
+
+    vtk_peer.py sort MESH VIEW.json ORDER_OUT [--repeats R]     -> JSON on stdout
+    vtk_peer.py mapper NAME MESH VIEW.json PNG_OUT              -> JSON on stdout
+
+sort: reads MESH with VTK (vtkUnstructuredGridReader for .vtk, vtkAVSucdReader for .inp), sets a
+vtkCamera from our view (SPEC section 1: position = eye, focal point = target, view up = up,
+vertical view angle = fovy_deg, or parallel projection with parallel scale = ortho_height / 2),
+times vtkCellCenterDepthSort back to front (InitTraversal and every GetNextCells batch; the first
+run also computes the cell centres, which VTK caches until the input changes: both the first
+and the median of the runs are reported), and writes the order in
+our order-file format: the file's cell ids (VTK's cell ids are the file's), back to front, volume
+cells only (VTK types 10, 12, 13, 14). It checks the direction: the first cell's centre must be
+at least as deep along the view direction as the last one's.
+
+mapper: renders one frame offscreen with vtkUnstructuredGridVolumeZSweepMapper,
+vtkUnstructuredGridVolumeRayCastMapper or vtkProjectedTetrahedraMapper and reports the time of
+the second render (the first one includes set-up). Run in a subprocess by run.sh, so that a
+mapper that cannot run headless (no OpenGL context) is skipped, not fatal.
+"""
+import json
+import statistics
+import sys
+import time
+
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
+
+VOLUME_TYPES = (10, 12, 13, 14)
+
+
+def read_grid(path):
+    reader = vtk.vtkAVSucdReader() if path.endswith(".inp") else vtk.vtkUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    grid = reader.GetOutput()
+    if grid is None or grid.GetNumberOfCells() == 0:
+        sys.exit("vtk_peer: VTK read no cells from %s" % path)
+    return grid
+
+
+def camera(view):
+    cam = vtk.vtkCamera()
+    cam.SetPosition(*view["eye"])
+    cam.SetFocalPoint(*view["target"])
+    cam.SetViewUp(*view.get("up", [0, 0, 1]))
+    if view.get("projection", "perspective") == "orthographic":
+        cam.ParallelProjectionOn()
+        cam.SetParallelScale(view["ortho_height"] / 2)
+    else:
+        cam.SetViewAngle(view.get("fovy_deg", 30.0))
+    cam.SetClippingRange(1e-6, 1e12)
+    return cam
+
+
+def cell_centres(grid):
+    filt = vtk.vtkCellCenters()
+    filt.SetInputData(grid)
+    filt.Update()
+    return vtk_to_numpy(filt.GetOutput().GetPoints().GetData())
+
+
+def sort_once(grid, cam):
+    sorter = vtk.vtkCellCenterDepthSort()
+    sorter.SetInput(grid)
+    sorter.SetCamera(cam)
+    sorter.SetDirectionToBackToFront()
+    return sorter
+
+
+def traverse(sorter):
+    t0 = time.perf_counter()
+    sorter.InitTraversal()
+    batches = []
+    while True:
+        ids = sorter.GetNextCells()
+        if ids is None:
+            break
+        batches.append(vtk_to_numpy(ids).copy())
+    return time.perf_counter() - t0, batches
+
+
+def run_sort(mesh, view_path, order_out, repeats):
+    view = json.load(open(view_path))
+    grid = read_grid(mesh)
+    cam = camera(view)
+    sorter = sort_once(grid, cam)
+    times, batches = [], None
+    for _ in range(repeats):
+        t, batches = traverse(sorter)
+        times.append(t)
+    order = [int(c) for b in batches for c in b]
+    types = vtk_to_numpy(grid.GetCellTypesArray()) if hasattr(grid, "GetCellTypesArray") else None
+    volume = [c for c in order if types is None or int(types[c]) in VOLUME_TYPES]
+    with open(order_out, "w") as f:
+        f.write("\n".join(str(c) for c in volume) + "\n")
+    centres = cell_centres(grid)
+    eye, target = view["eye"], view["target"]
+    fwd = [target[k] - eye[k] for k in range(3)]
+    depth = lambda c: sum((centres[c][k] - eye[k]) * fwd[k] for k in range(3))  # noqa: E731
+    json.dump({"cells": len(order), "volume_cells": len(volume), "batches": len(batches),
+               "first_s": times[0], "median_s": statistics.median(times), "times_s": times,
+               "back_to_front": depth(order[0]) >= depth(order[-1]),
+               "vtk_version": vtk.vtkVersion.GetVTKVersion()}, sys.stdout)
+
+
+def mapper_for(name):
+    if name == "zsweep":
+        return vtk.vtkUnstructuredGridVolumeZSweepMapper()
+    if name == "raycast":
+        return vtk.vtkUnstructuredGridVolumeRayCastMapper()
+    if name == "projected_tetrahedra":
+        return vtk.vtkProjectedTetrahedraMapper()
+    sys.exit("vtk_peer: unknown mapper " + name)
+
+
+def volume_property(grid):
+    lo, hi = grid.GetPointData().GetScalars().GetRange() if grid.GetPointData().GetScalars() else (0, 1)
+    colour = vtk.vtkColorTransferFunction()
+    colour.AddRGBPoint(lo, 0.23, 0.30, 0.75)
+    colour.AddRGBPoint((lo + hi) / 2, 0.87, 0.87, 0.87)
+    colour.AddRGBPoint(hi, 0.71, 0.02, 0.15)
+    opacity = vtk.vtkPiecewiseFunction()
+    opacity.AddPoint(lo, 0.02)
+    opacity.AddPoint(hi, 0.2)
+    prop = vtk.vtkVolumeProperty()
+    prop.SetColor(colour)
+    prop.SetScalarOpacity(opacity)
+    return prop
+
+
+def run_mapper(name, mesh, view_path, png_out):
+    view = json.load(open(view_path))
+    grid = read_grid(mesh)
+    tets = vtk.vtkDataSetTriangleFilter()  # the mappers take tetrahedra only
+    tets.SetInputData(grid)
+    tets.Update()
+    mapper = mapper_for(name)
+    mapper.SetInputConnection(tets.GetOutputPort())
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(volume_property(grid))
+    ren = vtk.vtkRenderer()
+    ren.AddVolume(volume)
+    ren.SetActiveCamera(camera(view))
+    win = vtk.vtkRenderWindow()
+    win.SetOffScreenRendering(1)
+    win.AddRenderer(ren)
+    win.SetSize(view["width"], view["height"])
+    t0 = time.perf_counter()
+    win.Render()
+    first = time.perf_counter() - t0
+    ren.GetActiveCamera().Modified()
+    t0 = time.perf_counter()
+    win.Render()
+    second = time.perf_counter() - t0
+    grab = vtk.vtkWindowToImageFilter()
+    grab.SetInput(win)
+    grab.Update()
+    writer = vtk.vtkPNGWriter()
+    writer.SetFileName(png_out)
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+    json.dump({"mapper": name, "first_s": first, "second_s": second,
+               "window": win.GetClassName()}, sys.stdout)
+
+
+def main(argv):
+    if len(argv) >= 5 and argv[1] == "sort":
+        repeats = int(argv[argv.index("--repeats") + 1]) if "--repeats" in argv else 3
+        run_sort(argv[2], argv[3], argv[4], repeats)
+    elif len(argv) == 6 and argv[1] == "mapper":
+        run_mapper(argv[2], argv[3], argv[4], argv[5])
+    else:
+        sys.exit(__doc__)
+
+
+if __name__ == "__main__":
+    main(sys.argv)
