@@ -12,6 +12,7 @@
 #include "sort/sorter.h"
 
 #include <benchmark/benchmark.h>
+#include <ctime>
 #include <map>
 #include <memory>
 
@@ -51,6 +52,21 @@ TransferFunction scene_tf(const Mesh& m) {
     return default_tf(lo, hi > lo ? hi : lo + 1, 1);
 }
 
+// CPU seconds of the whole process (every thread): Google Benchmark's CPU column counts the main
+// thread only, and on a shared machine wall time overstates the work.
+double process_cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Per iteration: process CPU seconds, and `work` units per process CPU second.
+void cpu_counters(benchmark::State& state, double cpu0, double work, const char* rate_name) {
+    double cpu = (process_cpu_seconds() - cpu0) / static_cast<double>(state.iterations());
+    state.counters["proc_cpu_s"] = cpu;
+    state.counters[rate_name] = cpu > 0 ? work / cpu : 0;
+}
+
 void set_label(benchmark::State& state) {
     state.SetLabel(state.range(0) == 0 ? "helix200k" : "slabs200k");
 }
@@ -64,11 +80,13 @@ void BM_Render(benchmark::State& state) {
     RenderOptions opt;
     opt.threads = static_cast<unsigned>(state.range(1));
     RenderStats st;
+    double cpu0 = process_cpu_seconds();
     for (auto _ : state) {
         Image img = renderer.render(cam, tf, &order, opt, &st);
         benchmark::DoNotOptimize(img.rgba.data());
     }
     const auto frags = static_cast<double>(st.fragments);
+    cpu_counters(state, cpu0, frags, "frag_per_cpu_s");
     state.counters["fragments"] = frags;
     state.counters["frag_per_s"] =
         benchmark::Counter(frags, benchmark::Counter::kIsIterationInvariantRate);
@@ -83,12 +101,14 @@ void BM_OracleTrace(benchmark::State& state) {
     const Oracle& oracle = scene_oracle(state.range(0));
     Camera cam(bench::scene_view(s.mesh, kSize));
     PixelLists lists;
+    double cpu0 = process_cpu_seconds();
     for (auto _ : state) {
         lists = oracle.trace(cam, static_cast<unsigned>(state.range(1)));
         benchmark::DoNotOptimize(lists.segments.data());
     }
     const auto rays = static_cast<double>(lists.stats.rays),
                segs = static_cast<double>(lists.stats.segments);
+    cpu_counters(state, cpu0, segs, "seg_per_cpu_s");
     state.counters["segments"] = segs;
     state.counters["rays_per_s"] =
         benchmark::Counter(rays, benchmark::Counter::kIsIterationInvariantRate);
@@ -104,12 +124,14 @@ void BM_OracleImage(benchmark::State& state) {
     Camera cam(bench::scene_view(s.mesh, kSize));
     PixelLists lists = scene_oracle(state.range(0)).trace(cam, 2);
     TransferFunction tf = scene_tf(s.mesh);
+    double cpu0 = process_cpu_seconds();
     for (auto _ : state) {
         Image img =
             oracle_image(lists, cam, tf, Integrator{}, static_cast<unsigned>(state.range(1)));
         benchmark::DoNotOptimize(img.rgba.data());
     }
     const auto segs = static_cast<double>(lists.segments.size());
+    cpu_counters(state, cpu0, segs, "seg_per_cpu_s");
     state.counters["segments"] = segs;
     state.counters["seg_per_s"] =
         benchmark::Counter(segs, benchmark::Counter::kIsIterationInvariantRate);

@@ -6,6 +6,7 @@
 #include "oracle/verify.h"
 
 #include <algorithm>
+#include <ctime>
 
 namespace vo {
 
@@ -73,14 +74,16 @@ std::vector<int32_t> run_sorter(const ViewContext& ctx, MethodRun& m, std::size_
     std::vector<SortResult> runs;
     for (int r = 0; r < ctx.opt.repeats; ++r) {
         Stopwatch clock;
+        double cpu0 = process_cpu_seconds();
         SortResult res = sorter->sort(ctx.cam, so);
-        m.seconds.push_back(clock.seconds());
+        m.seconds.push_back(clock.seconds()), m.cpu_seconds.push_back(process_cpu_seconds() - cpu0);
         res.cycles.clear(), res.broken.clear();
         if (r + 1 < ctx.opt.repeats) res.order.clear();
         runs.push_back(std::move(res));
     }
     std::size_t mid = median_index(m.seconds);
-    m.median_s = m.seconds[mid], m.stats = runs[mid].stats, m.cyclic = runs.back().cyclic();
+    m.median_s = m.seconds[mid], m.median_cpu_s = median_of(m.cpu_seconds),
+    m.stats = runs[mid].stats, m.cyclic = runs.back().cyclic();
     std::vector<int32_t> order = std::move(runs.back().order);
     validate_order(order, ctx.topo.num_cells());
     check_violations(ctx, m, order);
@@ -100,11 +103,12 @@ void run_integrator(const ViewContext& ctx, MethodRun& m, std::size_t index, con
     for (int r = 0; r < ctx.opt.repeats; ++r) {
         RenderStats rs;
         Stopwatch clock;
+        double cpu0 = process_cpu_seconds();
         img = render_once(ctx, order, in, rs);
-        m.seconds.push_back(clock.seconds());
+        m.seconds.push_back(clock.seconds()), m.cpu_seconds.push_back(process_cpu_seconds() - cpu0);
         m.fragments = rs.fragments;
     }
-    m.median_s = m.seconds[median_index(m.seconds)];
+    m.median_s = m.seconds[median_index(m.seconds)], m.median_cpu_s = median_of(m.cpu_seconds);
     m.checked = sxmpvo.checked, m.cyclic = sxmpvo.cyclic;
     m.violating_pixels = sxmpvo.violating_pixels, m.violating_pairs = sxmpvo.violating_pairs;
     if (ctx.reference) measure_image(ctx, m, index, std::move(img));
@@ -143,6 +147,12 @@ const char* to_string(MethodKind k) {
 double median_of(std::vector<double> v) {
     VO_CHECK(!v.empty());
     return v[median_index(v)];
+}
+
+double process_cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 int64_t tiny_cells(const PixelLists& lists, const Topology& topo) {
@@ -205,11 +215,12 @@ std::vector<MethodSummary> summarize(const std::vector<ViewBench>& views) {
     }
     for (std::size_t k = 0; k < out.size(); ++k) {
         MethodSummary& s = out[k];
-        std::vector<double> medians, renders;
+        std::vector<double> medians, cpus, renders;
         for (const ViewBench& vb : views) {
             VO_CHECK(vb.methods.size() == out.size() && vb.methods[k].name == s.name);
             const MethodRun& m = vb.methods[k];
-            medians.push_back(m.median_s), renders.push_back(m.render_s);
+            medians.push_back(m.median_s), cpus.push_back(m.median_cpu_s),
+                renders.push_back(m.render_s);
             s.violating_pixels += m.violating_pixels, s.over_1e5 += m.error.over_1e5;
             s.differing += m.error.differing, s.fragments += m.fragments;
             s.max_abs = std::max(s.max_abs, m.error.max_abs),
@@ -217,7 +228,8 @@ std::vector<MethodSummary> summarize(const std::vector<ViewBench>& views) {
             s.cyclic_views += m.cyclic, ++s.views;
             s.checked = m.checked, s.measured = m.measured;
         }
-        s.median_s = median_of(medians), s.render_s = median_of(renders);
+        s.median_s = median_of(medians), s.median_cpu_s = median_of(cpus),
+        s.render_s = median_of(renders);
     }
     return out;
 }

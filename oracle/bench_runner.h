@@ -39,8 +39,9 @@ const char* to_string(MethodKind k);
 struct MethodRun {
     MethodKind kind = MethodKind::sorter;
     std::string name;
-    std::vector<double> seconds; // per repeat: the sort (sorter) or the render (integrator)
-    double median_s = 0;
+    std::vector<double> seconds;     // per repeat: the sort (sorter) or the render (integrator)
+    std::vector<double> cpu_seconds; // the same runs in CPU seconds of the process (all threads)
+    double median_s = 0, median_cpu_s = 0;
     double render_s = 0;   // sorter: the exact render in its order (one run)
     SortStats stats;       // sorter: of the run with the median time
     bool cyclic = false;   // sorter: found the view cyclic
@@ -80,7 +81,7 @@ ViewBench bench_view(const Topology& topo, const Oracle* oracle, const Renderer&
 struct MethodSummary {
     MethodKind kind = MethodKind::sorter;
     std::string name;
-    double median_s = 0, render_s = 0;
+    double median_s = 0, median_cpu_s = 0, render_s = 0;
     int64_t violating_pixels = 0, over_1e5 = 0, differing = 0, fragments = 0;
     double max_abs = 0, rmse = 0;
     int64_t cyclic_views = 0, views = 0;
@@ -95,5 +96,9 @@ int64_t tiny_cells(const PixelLists& lists, const Topology& topo);
 
 // The median of a non-empty list (the lower middle element for an even count).
 double median_of(std::vector<double> v);
+
+// CPU seconds used by the process so far, every thread (CLOCK_PROCESS_CPUTIME_ID). On a shared
+// machine it is less sensitive to other load than wall time.
+double process_cpu_seconds();
 
 } // namespace vo

@@ -78,8 +78,12 @@ void write_method_json(JsonWriter& w, const MethodRun& m) {
         .field("kind", to_string(m.kind))
         .field("name", m.name)
         .field("time_s", m.median_s);
+    w.field("cpu_s", m.median_cpu_s);
     w.key("times_s").begin_array();
     for (double s : m.seconds) w.value(s);
+    w.end_array();
+    w.key("cpu_times_s").begin_array();
+    for (double s : m.cpu_seconds) w.value(s);
     w.end_array();
     if (m.kind == MethodKind::sorter) w.field("render_s", m.render_s);
     w.field("cyclic", m.cyclic).field("fragments", m.fragments);
@@ -99,7 +103,8 @@ void write_summary_json(JsonWriter& w, const MethodSummary& m) {
     w.begin_object()
         .field("kind", to_string(m.kind))
         .field("name", m.name)
-        .field("time_s", m.median_s);
+        .field("time_s", m.median_s)
+        .field("cpu_s", m.median_cpu_s);
     if (m.kind == MethodKind::sorter) w.field("render_s", m.render_s);
     w.field("views", m.views).field("cyclic_views", m.cyclic_views).field("fragments", m.fragments);
     w.key("violating_pixels");
@@ -218,10 +223,19 @@ void write_bench_json(JsonWriter& w, const BenchRun& run, const std::vector<View
 }
 
 const std::vector<std::string>& bench_csv_columns() {
-    static const std::vector<std::string> cols = {
-        "kind",    "method",   "time_s",           "render_s",         "violating_pixels",
-        "max_abs", "rmse",     "pixels_over_1e-5", "pixels_differing", "cyclic_views",
-        "views",   "fragments"};
+    static const std::vector<std::string> cols = {"kind",
+                                                  "method",
+                                                  "time_s",
+                                                  "render_s",
+                                                  "violating_pixels",
+                                                  "max_abs",
+                                                  "rmse",
+                                                  "pixels_over_1e-5",
+                                                  "pixels_differing",
+                                                  "cyclic_views",
+                                                  "views",
+                                                  "fragments",
+                                                  "cpu_s"};
     return cols;
 }
 
@@ -238,7 +252,7 @@ std::string bench_csv(const std::vector<MethodSummary>& summary) {
              (m.measured ? std::to_string(m.over_1e5) : "") + "," +
              (m.measured ? std::to_string(m.differing) : "") + "," +
              std::to_string(m.cyclic_views) + "," + std::to_string(m.views) + "," +
-             std::to_string(m.fragments) + "\n";
+             std::to_string(m.fragments) + "," + format_real(m.median_cpu_s) + "\n";
     }
     return t;
 }
