@@ -97,12 +97,14 @@ TEST(Bench, JsonReportsViolationsAndImageErrors) {
     EXPECT_EQ(number_at(*pc, "violating_pixels"), 0);
     EXPECT_GT(number_at(*pc, "image_error.max_abs"), 0);
     EXPECT_GT(number_at(*sx, "time_s"), 0);
+    EXPECT_GE(number_at(*sx, "cpu_s"), 0);
     const Json& view = member_at(j, "per_view")->as_array().at(0);
     EXPECT_EQ(number_at(view, "pixels"), 48 * 40);
     EXPECT_GT(number_at(view, "covered_pixels"), 0);
     EXPECT_GE(number_at(view, "tiny_cells"), 0);
     const Json& sx_view = get(view, "methods").as_array().at(0);
     EXPECT_EQ(get(sx_view, "times_s").as_array().size(), 3u);
+    EXPECT_EQ(get(sx_view, "cpu_times_s").as_array().size(), 3u);
     EXPECT_EQ(number_at(sx_view, "stats.n"), 4 * 3 * 8 * 6);
     EXPECT_EQ(member_at(j, "worst.name")->as_string(), "mpvo");
 }
