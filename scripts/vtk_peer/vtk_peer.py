@@ -54,6 +54,18 @@ def camera(view):
     return cam
 
 
+def cell_types(grid):
+    """VTK cell type per cell id (GetCellTypes() since VTK 9.6, GetCellTypesArray() before)."""
+    for getter in ("GetCellTypes", "GetCellTypesArray"):
+        try:
+            arr = getattr(grid, getter)()
+        except (AttributeError, TypeError):
+            continue
+        if arr is not None and hasattr(arr, "GetNumberOfTuples"):
+            return vtk_to_numpy(arr)
+    return [grid.GetCellType(i) for i in range(grid.GetNumberOfCells())]
+
+
 def cell_centres(grid):
     filt = vtk.vtkCellCenters()
     filt.SetInputData(grid)
@@ -91,17 +103,17 @@ def run_sort(mesh, view_path, order_out, repeats):
         t, batches = traverse(sorter)
         times.append(t)
     order = [int(c) for b in batches for c in b]
-    types = vtk_to_numpy(grid.GetCellTypesArray()) if hasattr(grid, "GetCellTypesArray") else None
-    volume = [c for c in order if types is None or int(types[c]) in VOLUME_TYPES]
+    types = cell_types(grid)
+    volume = [c for c in order if int(types[c]) in VOLUME_TYPES]
     with open(order_out, "w") as f:
         f.write("\n".join(str(c) for c in volume) + "\n")
     centres = cell_centres(grid)
     eye, target = view["eye"], view["target"]
     fwd = [target[k] - eye[k] for k in range(3)]
-    depth = lambda c: sum((centres[c][k] - eye[k]) * fwd[k] for k in range(3))  # noqa: E731
+    depth = lambda c: float(sum((centres[c][k] - eye[k]) * fwd[k] for k in range(3)))  # noqa: E731
     json.dump({"cells": len(order), "volume_cells": len(volume), "batches": len(batches),
                "first_s": times[0], "median_s": statistics.median(times), "times_s": times,
-               "back_to_front": depth(order[0]) >= depth(order[-1]),
+               "back_to_front": bool(depth(order[0]) >= depth(order[-1])),
                "vtk_version": vtk.vtkVersion.GetVTKVersion()}, sys.stdout)
 
 
