@@ -50,8 +50,9 @@ options:
                     (default: exact,piecewise_constant,riemann:4,riemann:16)
   --tf TF           transfer function file, inline JSON or preset (default: default)
   --csv FILE        write the aggregated rows as CSV (input of scripts/plot_bench.py)
-  --out-dir DIR     write DIR/bench.csv, DIR/worst_diff.png (per-pixel error of the worst method
-                    over the dimmed oracle image, the paper's Fig. 8c), DIR/worst.png, DIR/oracle.png
+  --out-dir DIR     write DIR/bench.csv, DIR/worst_diff.png (the worst method's differences, white
+                    over 1e-5 over the dimmed oracle image: the paper's Fig. 8c), DIR/worst.png,
+                    DIR/oracle.png
   --no-oracle       times and sort statistics only (no violations, no image errors)
   --no-images       violations only: no rendering, no integrators
   --json            print a JSON report (aggregated "methods" and "per_view")
@@ -160,7 +161,7 @@ void write_out_dir(const std::string& dir, const std::string& csv, const BenchWo
     const float bg[3] = {0, 0, 0};
     write_image(worst.rendered, dir + "/worst.png", bg);
     write_image(worst.reference, dir + "/oracle.png", bg);
-    write_png_rgb8(difference_rgb8(worst.rendered, worst.reference, worst.reference, 20.0),
+    write_png_rgb8(difference_rgb8(worst.rendered, worst.reference, worst.reference),
                    worst.rendered.width, worst.rendered.height, dir + "/worst_diff.png");
 }
 
