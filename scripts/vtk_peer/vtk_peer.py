@@ -4,7 +4,8 @@
     vtk_peer.py sort MESH VIEW.json ORDER_OUT [--repeats R]     -> JSON on stdout
     vtk_peer.py mapper NAME MESH VIEW.json PNG_OUT              -> JSON on stdout
 
-sort: reads MESH with VTK (vtkUnstructuredGridReader for .vtk, vtkAVSucdReader for .inp), sets a
+sort: reads MESH (.vtk: vtkUnstructuredGridReader; .inp: parsed here, as vtkAVSucdReader of
+VTK 9.7.2 crashed on spx.inp), sets a
 vtkCamera from our view (SPEC section 1: position = eye, focal point = target, view up = up,
 vertical view angle = fovy_deg, or parallel projection with parallel scale = ortho_height / 2),
 times vtkCellCenterDepthSort back to front (InitTraversal and every GetNextCells batch; the first
@@ -30,8 +31,46 @@ from vtk.util.numpy_support import vtk_to_numpy
 VOLUME_TYPES = (10, 12, 13, 14)
 
 
+UCD_TYPES = {"tet": vtk.VTK_TETRA, "hex": vtk.VTK_HEXAHEDRON, "prism": vtk.VTK_WEDGE,
+             "pyr": vtk.VTK_PYRAMID, "tri": vtk.VTK_TRIANGLE, "quad": vtk.VTK_QUAD,
+             "line": vtk.VTK_LINE, "pt": vtk.VTK_VERTEX}
+
+
+def read_ucd(path):
+    """An ASCII AVS UCD file as a vtkUnstructuredGrid, cells in file order (VTK 9.7.2's
+    vtkAVSucdReader crashed on spx.inp). Node ids are mapped to 0-based indices; the first node
+    data component becomes the point scalars. Node orders as in the file (AVS and VTK agree for
+    tetrahedra; the sort uses cell centres only)."""
+    tokens = open(path).read().split("\n")
+    lines = [ln.split() for ln in tokens if ln.strip() and not ln.startswith("#")]
+    n_nodes, n_cells, n_ndata = int(lines[0][0]), int(lines[0][1]), int(lines[0][2])
+    points, index = vtk.vtkPoints(), {}
+    for k in range(n_nodes):
+        row = lines[1 + k]
+        index[row[0]] = k
+        points.InsertNextPoint(float(row[1]), float(row[2]), float(row[3]))
+    grid = vtk.vtkUnstructuredGrid()
+    grid.SetPoints(points)
+    for k in range(n_cells):
+        row = lines[1 + n_nodes + k]
+        ids = vtk.vtkIdList()
+        for v in row[3:]:
+            ids.InsertNextId(index[v])
+        grid.InsertNextCell(UCD_TYPES[row[2]], ids)
+    if n_ndata > 0:
+        base = 1 + n_nodes + n_cells + 1 + int(lines[1 + n_nodes + n_cells][0])
+        scalars = vtk.vtkDoubleArray()
+        scalars.SetName(lines[base - 1][0].rstrip(","))
+        for k in range(n_nodes):
+            scalars.InsertNextValue(float(lines[base + k][1]))
+        grid.GetPointData().SetScalars(scalars)
+    return grid
+
+
 def read_grid(path):
-    reader = vtk.vtkAVSucdReader() if path.endswith(".inp") else vtk.vtkUnstructuredGridReader()
+    if path.endswith(".inp"):
+        return read_ucd(path)
+    reader = vtk.vtkUnstructuredGridReader()
     reader.SetFileName(path)
     reader.Update()
     grid = reader.GetOutput()
