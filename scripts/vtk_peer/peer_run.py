@@ -32,6 +32,18 @@ def run(cmd, timeout=None, check=True):
     return p, p.stderr
 
 
+def failure_reason(p, err):
+    """Why a mapper subprocess failed: its exit status (a signal for a crash) and its last stderr
+    line that is not VTK's warning about the missing X server (it falls back to EGL)."""
+    import re
+    if p is None:
+        return err
+    status = "killed by signal %d" % -p.returncode if p.returncode < 0 else "exit status %d" % p.returncode
+    lines = [re.sub(r"\x1b\[[0-9;]*m", "", ln).strip() for ln in (err or "").splitlines()]
+    lines = [ln for ln in lines if ln and "bad X server connection" not in ln]
+    return (status + (": " + lines[-1] if lines else ""))[:200]
+
+
 def loadavg():
     try:
         return os.getloadavg()[0]
@@ -79,8 +91,7 @@ class Peer:
         p, err = run([sys.executable, os.path.join(HERE, "vtk_peer.py"), "mapper", name, mesh, view, png],
                      timeout=600, check=False)
         if p is None or p.returncode != 0 or not p.stdout.strip():
-            reason = err.strip().splitlines()[-1] if err and err.strip() else "exit %s" % (p.returncode if p else "?")
-            return {"mapper": name, "skipped": reason[:200]}
+            return {"mapper": name, "skipped": failure_reason(p, err)}
         return json.loads(p.stdout)
 
     def case(self, name, mesh, direction):
