@@ -109,6 +109,15 @@ class Peer:
                 "vtk_verify": check, "ours": ours, "mappers": maps, "load_start": load0, "load_end": loadavg()}
 
 
+def machine():
+    cpu = "an unknown CPU"
+    try:
+        cpu = next(ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo") if ln.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    return "%s, %d hardware threads" % (cpu, os.cpu_count() or 0)
+
+
 def fmt(v, digits=3):
     if v is None:
         return "-"
@@ -162,9 +171,9 @@ def main(argv):
     started = time.strftime("%Y-%m-%d %H:%M %Z")
     cases = [peer.case(name, mesh, d) for name, mesh in meshes for d in dirs]
     import vtk
-    meta = ("VTK %s from PyPI; %s views, %d repeats, generated %s by scripts/vtk_peer/run.sh. Times are "
-            "wall clock on a shared machine (load average: 1-minute value at the start)." % (
-                vtk.vtkVersion.GetVTKVersion(), size, repeats, started))
+    meta = ("VTK %s from PyPI; %s views, %d repeats, generated %s by scripts/vtk_peer/run.sh on %s. "
+            "Times are wall clock on a shared machine (load average: 1-minute value at the start)." % (
+                vtk.vtkVersion.GetVTKVersion(), size, repeats, started, machine()))
     open(os.path.join(out, "report.json"), "w").write(json.dumps(cases, indent=1))
     open(os.path.join(out, "report.md"), "w").write(report_md(cases, meta))
     log("wrote %s/report.md and report.json" % out)
