@@ -69,14 +69,20 @@ def plot(rows, out, metric, title):
             continue
         ax.scatter([r["time"] for r in pts], [max(r["error"], floor) for r in pts], marker=marker,
                    color=colour, label=kind + "s", zorder=3)
-        for r in pts:
+        # In time order, a label goes above its point when the point is not lower than the
+        # previous one, below otherwise; on the floor line labels alternate. Keeps neighbours
+        # legible.
+        prev = None
+        for k, r in enumerate(sorted(pts, key=lambda p: p["time"])):
+            above = k % 2 == 0 if r["error"] == 0 else (prev is None or r["error"] >= prev)
+            prev = r["error"]
             text = r["method"]
             if r["error"] == 0:
                 text += " (error 0)"
             if kind == "sorter" and r["violations"] not in ("", "0"):
                 text += " [%s px]" % r["violations"]
             ax.annotate(text, (r["time"], max(r["error"], floor)), textcoords="offset points",
-                        xytext=(5, 4), fontsize=8)
+                        xytext=(5, 5 if above else -12), fontsize=8)
     ax.axhline(floor, color="grey", lw=0.8, ls="--", zorder=1)
     ax.set_xscale("log")
     ax.set_yscale("log")

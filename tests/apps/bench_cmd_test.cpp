@@ -69,7 +69,8 @@ TEST(Bench, TextTableListsEverySorterAndIntegrator) {
 }
 
 // SXMPVO and the exact integrator reproduce the oracle bit for bit; MPVO on disconnected slabs
-// seen from below violates pixels (no MPVO arrow relates two slabs); approximate integrators differ but violate nothing.
+// seen from below violates pixels (no MPVO arrow relates two slabs); approximate integrators differ
+// but violate nothing.
 TEST(Bench, JsonReportsViolationsAndImageErrors) {
     std::string mesh = small_slabs();
     RunResult r = run_visorder({"bench", mesh, "--view", "auto:0.3,0.2,-1", "--size", "48x40",
