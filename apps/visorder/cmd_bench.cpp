@@ -2,6 +2,7 @@
 #ifdef VISORDER_WITH_ORACLE
 #include "bench_report.h"
 #include "common.h"
+#include "core/file_io.h"
 #include "core/error.h"
 #include "core/timer.h"
 #include "format.h"
@@ -140,19 +141,7 @@ std::vector<BenchViewCase> bench_views(const Args& args, const Bounds3& bounds) 
     return out;
 }
 
-// Through a temporary file renamed over `path`; a path that exists and is not a regular file
-// (/dev/stdout, a pipe) is written in place, never replaced.
-void write_text_file(const std::string& path, const std::string& text) {
-    std::error_code ec;
-    bool special = std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec);
-    std::string target = special ? path : path + ".tmp";
-    {
-        std::ofstream f(target, std::ios::binary);
-        f << text;
-        if (!f.flush()) throw ResourceError("bench: cannot write " + path);
-    }
-    if (!special) std::filesystem::rename(target, path);
-}
+void write_text_file(const std::string& path, const std::string& text) { write_file_atomically(path, text); }
 
 void write_out_dir(const std::string& dir, const std::string& csv, const BenchWorst& worst) {
     std::filesystem::create_directories(dir);

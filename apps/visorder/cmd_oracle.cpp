@@ -12,7 +12,9 @@
 #include "tf_arg.h"
 #include "view_arg.h"
 
-#include <fstream>
+#include <sstream>
+
+#include "core/file_io.h"
 #include <ostream>
 
 namespace vo::cli {
@@ -35,19 +37,15 @@ examples:
 )HELP";
 
 void write_lists_csv(const PixelLists& lists, const Mesh& mesh, const std::string& path) {
-    std::string tmp = path + ".tmp-visorder";
-    {
-        std::ofstream out(tmp, std::ios::trunc);
-        out.precision(17);
-        out << "i,j,cell,t_in,t_out,s_in,s_out\n";
-        for (int j = 0; j < lists.height; ++j)
-            for (int i = 0; i < lists.width; ++i)
-                for (const CellSegment& s : lists.pixel(i, j))
-                    out << i << ',' << j << ',' << mesh.file_id(static_cast<std::size_t>(s.cell)) << ',' << s.t_in
-                        << ',' << s.t_out << ',' << s.s_in << ',' << s.s_out << '\n';
-        if (!out.flush()) throw ResourceError("cannot write " + path);
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw ResourceError("cannot write " + path);
+    std::ostringstream out;
+    out.precision(17);
+    out << "i,j,cell,t_in,t_out,s_in,s_out\n";
+    for (int j = 0; j < lists.height; ++j)
+        for (int i = 0; i < lists.width; ++i)
+            for (const CellSegment& s : lists.pixel(i, j))
+                out << i << ',' << j << ',' << mesh.file_id(static_cast<std::size_t>(s.cell)) << ',' << s.t_in << ','
+                    << s.t_out << ',' << s.s_in << ',' << s.s_out << '\n';
+    write_file_atomically(path, out.str());
 }
 
 int run_oracle(const std::vector<std::string>& argv, Io& io) {

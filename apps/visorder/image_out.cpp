@@ -1,6 +1,7 @@
 #include "image_out.h"
 
 #include "core/error.h"
+#include "core/file_io.h"
 
 #include <cstdio>
 #include <string_view>
@@ -33,8 +34,15 @@ void check_image_path(const std::string& path, const std::string& command) {
 
 #ifdef VISORDER_WITH_PNG
 namespace {
-// libpng reports errors by longjmp: nothing here is modified between setjmp and a longjmp.
-bool png_encode(FILE* f, const std::vector<uint8_t>& rgb, int width, int height) {
+void append_bytes(png_structp png, png_bytep data, png_size_t n) {
+    auto* out = static_cast<std::string*>(png_get_io_ptr(png));
+    out->append(reinterpret_cast<const char*>(data), n);
+}
+void no_flush(png_structp) {}
+
+// Encodes into memory. libpng reports errors by longjmp: nothing here is modified between
+// setjmp and a longjmp.
+bool png_encode(std::string& out, const std::vector<uint8_t>& rgb, int width, int height) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     if (!png) return false;
     png_infop info = png_create_info_struct(png);
@@ -42,7 +50,7 @@ bool png_encode(FILE* f, const std::vector<uint8_t>& rgb, int width, int height)
         png_destroy_write_struct(&png, &info);
         return false;
     }
-    png_init_io(png, f);
+    png_set_write_fn(png, &out, append_bytes, no_flush);
     png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
                  PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
@@ -58,15 +66,9 @@ bool png_encode(FILE* f, const std::vector<uint8_t>& rgb, int width, int height)
 
 void write_png_rgb8(const std::vector<uint8_t>& rgb, int width, int height, const std::string& path) {
 #ifdef VISORDER_WITH_PNG
-    std::string tmp = path + ".tmp-visorder";
-    FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw ResourceError("cannot write " + path);
-    bool ok = png_encode(f, rgb, width, height);
-    bool closed = std::fclose(f) == 0;
-    if (!ok || !closed || std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw ResourceError("cannot write " + path);
-    }
+    std::string bytes;
+    if (!png_encode(bytes, rgb, width, height)) throw ResourceError("cannot encode the PNG image " + path);
+    write_file_atomically(path, bytes);
 #else
     (void)rgb, (void)width, (void)height;
     throw UsageError(path + ": this build has no libpng; write .npy or .pfm");

@@ -1,6 +1,6 @@
 #include "junit.h"
 
-#include "core/error.h"
+#include "core/file_io.h"
 
 #include <cstdio>
 #include <fstream>
@@ -47,16 +47,7 @@ void write_junit(const std::string& path, const std::string& suite, const std::v
         x << "    </testcase>\n";
     }
     x << "  </testsuite>\n</testsuites>\n";
-    std::string tmp = path + ".tmp-visorder";
-    {
-        std::ofstream out(tmp, std::ios::trunc);
-        out << x.str();
-        if (!out.flush()) throw ResourceError("cannot write " + path);
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw ResourceError("cannot write " + path);
-    }
+    write_file_atomically(path, x.str());
 }
 
 } // namespace vo::cli

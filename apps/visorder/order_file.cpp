@@ -1,6 +1,7 @@
 #include "order_file.h"
 
 #include "core/error.h"
+#include "core/file_io.h"
 #include "view_arg.h"
 
 #include <algorithm>
@@ -27,21 +28,7 @@ std::string order_text(const Mesh& mesh, const std::vector<int32_t>& order) {
 void write_order_file(const Mesh& mesh, const std::vector<int32_t>& order,
                       const std::string& path) {
     std::string text = order_text(mesh, order);
-    std::string tmp = path + ".tmp." + std::to_string(::getpid());
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw ResourceError("cannot write the order file '" + path + "'");
-        out.write(text.data(), static_cast<std::streamsize>(text.size()));
-        out.close();
-        if (!out) {
-            std::remove(tmp.c_str());
-            throw ResourceError("writing the order file '" + path + "' failed (disk full?)");
-        }
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw ResourceError("cannot rename the order file into '" + path + "'");
-    }
+    write_file_atomically(path, text);
 }
 
 namespace {

@@ -1,1 +1,1 @@
-visorder_library(core SOURCES check.cpp error.cpp json.cpp PUBLIC_DEPS Threads::Threads)
+visorder_library(core SOURCES check.cpp error.cpp json.cpp file_io.cpp PUBLIC_DEPS Threads::Threads)

@@ -8,6 +8,7 @@
 
 #include "core/check.h"
 #include "core/error.h"
+#include "core/file_io.h"
 
 namespace vo {
 
@@ -21,20 +22,6 @@ void Image::validate() const {
 }
 
 namespace {
-
-void write_file_atomically(const std::string& path, const std::string& bytes) {
-    std::string tmp = path + ".tmp-visorder";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw ResourceError("cannot write " + path);
-        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        if (!out.flush()) throw ResourceError("cannot write " + path + " (disk full?)");
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw ResourceError("cannot rename the temporary file to " + path);
-    }
-}
 
 std::string npy_header(int w, int h) {
     std::string dict = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::to_string(h) + ", " +

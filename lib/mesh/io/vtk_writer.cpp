@@ -1,6 +1,7 @@
 // VTK legacy 5.1 BINARY writer: big-endian POINTS double, CELLS/OFFSETS/CONNECTIVITY
 // vtktypeint64, CELL_TYPES int, CELL_DATA and POINT_DATA (SCALARS + FIELD arrays of doubles).
 #include "core/error.h"
+#include "core/file_io.h"
 #include "mesh/io/binary.h"
 #include "mesh/io/mesh_io.h"
 
@@ -95,30 +96,7 @@ std::string vtk_bytes(const Mesh& mesh, const VtkWriteOptions& options) {
 }
 
 void write_vtk(const Mesh& mesh, const std::string& path, const VtkWriteOptions& options) {
-    namespace fs = std::filesystem;
-    const std::string bytes = vtk_bytes(mesh, options);
-    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    const auto thread = std::hash<std::thread::id>{}(std::this_thread::get_id());
-    fs::path tmp(path);
-    tmp += ".tmp-" + std::to_string(stamp) + "-" + std::to_string(thread % 100000);
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        if (f) f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        if (f) f.close();
-        if (!f) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw ResourceError(path + ": cannot write " + tmp.string());
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(tmp, ignored);
-        throw ResourceError(path +
-                            ": cannot rename the temporary file into place: " + ec.message());
-    }
+    write_file_atomically(path, vtk_bytes(mesh, options));
 }
 
 } // namespace vo
