@@ -42,7 +42,7 @@ class IdMap {
         first_ = n_ > 0 ? ids[0] : 0;
         consecutive_ = true;
         for (std::size_t i = 0; i < n_ && consecutive_; ++i)
-            consecutive_ = ids[i] - first_ == static_cast<int64_t>(i);
+            consecutive_ = ids[i] >= first_ && offset(ids[i]) == i;
         if (consecutive_) return;
         sorted_.resize(n_);
         for (std::size_t i = 0; i < n_; ++i) sorted_[i] = {ids[i], static_cast<int64_t>(i)};
@@ -56,8 +56,8 @@ class IdMap {
     }
     int64_t find(int64_t id) const {
         if (consecutive_) {
-            if (id < first_ || id - first_ >= static_cast<int64_t>(n_)) return -1;
-            return id - first_;
+            if (id < first_ || offset(id) >= n_) return -1;
+            return static_cast<int64_t>(offset(id));
         }
         auto it = std::lower_bound(sorted_.begin(), sorted_.end(),
                                    std::pair<int64_t, int64_t>{id, INT64_MIN});
@@ -65,6 +65,10 @@ class IdMap {
     }
 
   private:
+    // id - first_ for id >= first_, exact in unsigned arithmetic (it may not fit in int64).
+    uint64_t offset(int64_t id) const {
+        return static_cast<uint64_t>(id) - static_cast<uint64_t>(first_);
+    }
     bool consecutive_ = true;
     int64_t first_ = 0;
     std::size_t n_ = 0;
