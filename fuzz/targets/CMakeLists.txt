@@ -14,18 +14,11 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "visorder: the libFuzzer targets need clang (CXX=clang++-14)")
 endif()
 
-set(_engine ${VISORDER_FUZZ_ENGINE})
-if(NOT _engine)
-  set(_engine -fsanitize=fuzzer)
-endif()
-separate_arguments(_engine UNIX_COMMAND "${_engine}")
-
-# Coverage instrumentation for the code under test (and no libFuzzer main in the libraries),
-# unless the compiler flags already carry it (OSS-Fuzz's $CXXFLAGS do).
-set(_fuzz_libs visorder_core visorder_predicates visorder_mesh visorder_view visorder_raster
-    visorder_sort)
-if(NOT CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link|sanitize-coverage")
-  foreach(lib ${_fuzz_libs})
+# Coverage instrumentation for the code under test, without libFuzzer's main, in the local
+# configuration; on OSS-Fuzz $CXXFLAGS carry the engine's own instrumentation.
+if(NOT VISORDER_FUZZ_ENGINE)
+  foreach(lib visorder_core visorder_predicates visorder_mesh visorder_view visorder_raster
+          visorder_sort)
     if(TARGET ${lib})
       target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
     endif()
@@ -34,18 +27,19 @@ endif()
 
 add_custom_target(visorder_fuzzers)
 
-# visorder_fuzzer(NAME DEPS ...): NAME.cpp -> executable NAME.
+# visorder_fuzzer(NAME DEPS ...): NAME.cpp -> executable NAME, linked with the engine (a flag
+# such as -fsanitize=fuzzer, or the path of an engine library such as AFL's driver).
 function(visorder_fuzzer name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
   visorder_target_warnings(${name})
   if(VISORDER_FUZZ_ENGINE)
-    target_link_options(${name} PRIVATE ${_engine})
+    separate_arguments(_engine UNIX_COMMAND "${VISORDER_FUZZ_ENGINE}")
+    target_link_libraries(${name} PRIVATE ${ARG_DEPS} ${_engine})
   else()
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
-    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(${name} PRIVATE ${ARG_DEPS} -fsanitize=fuzzer)
   endif()
   add_dependencies(visorder_fuzzers ${name})
 endfunction()
