@@ -4,6 +4,9 @@
 // bit, or an InputError whose message is one line. Anything else (a crash, a sanitizer report,
 // another exception, a failed check here) is a finding: the checks below print what they found
 // and abort, so that libFuzzer saves the reproducer.
+#include "core/error.h"
+#include "mesh/io/mesh_io.h"
+
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -11,9 +14,6 @@
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include "core/error.h"
-#include "mesh/io/mesh_io.h"
 
 namespace vo::fuzz {
 
@@ -58,7 +58,9 @@ std::optional<Mesh> read_or_reject(Read&& read) {
     }
 }
 
-inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+inline bool same_bits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 // Writes the mesh as VTK BINARY and reads it back: points, cells, types and the point scalar
 // must come back bit for bit (vtk_bytes' contract in mesh/io/mesh_io.h).
@@ -96,4 +98,4 @@ inline void check_mesh(const Mesh& m) {
     check_vtk_round_trip(m);
 }
 
-}  // namespace vo::fuzz
+} // namespace vo::fuzz

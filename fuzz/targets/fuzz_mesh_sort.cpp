@@ -3,13 +3,13 @@
 // small view, then the invariants: Topology::validate, validate_order, every reported cycle
 // verified and well formed, cycle statistics consistent. Seeds: fuzz/corpus/fuzz_mesh_sort
 // (made by fuzz/corpus/make_mesh_sort_seeds.py).
-#include <algorithm>
-#include <optional>
-
 #include "core/error.h"
 #include "fuzz_common.h"
 #include "mesh_decoder.h"
 #include "sort/sxmpvo.h"
+
+#include <algorithm>
+#include <optional>
 
 namespace vo::fuzz {
 namespace {
@@ -52,7 +52,7 @@ void run_case(const DecodedCase& dc) {
     try {
         topo.emplace(dc.mesh);
     } catch (const InputError& e) {
-        check_input_error(e);  // a mesh the algorithm cannot take: a valid outcome
+        check_input_error(e); // a mesh the algorithm cannot take: a valid outcome
         return;
     }
     topo->validate();
@@ -60,7 +60,7 @@ void run_case(const DecodedCase& dc) {
     try {
         cam.emplace(dc.view, "fuzz view");
     } catch (const InputError& e) {
-        check_input_error(e);  // up parallel to the view direction, eye == target ...
+        check_input_error(e); // up parallel to the view direction, eye == target ...
         return;
     }
     SxmpvoSorter sorter(*topo, dc.use_abuffer);
@@ -69,8 +69,8 @@ void run_case(const DecodedCase& dc) {
     verify_with_oracle(*topo, *cam, r);
 }
 
-}  // namespace
-}  // namespace vo::fuzz
+} // namespace
+} // namespace vo::fuzz
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     vo::fuzz::ByteReader in(data, size);

@@ -19,6 +19,10 @@
 //              2 * (i, j, k) moved by a jitter byte each (0: none; else (j % 3 - 1, j / 3 % 3 - 1,
 //              j / 9 % 3 - 1) / 2^(j / 27 % 4)); per cube a mask byte: bit 7 one hexahedron,
 //              else bits 0-5 drop Kuhn tetrahedra 0-5 (6 per cube, along the diagonal 0-7)
+#include "mesh/mesh.h"
+#include "sort/sorter.h"
+#include "view/view.h"
+
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -26,14 +30,10 @@
 #include <cstring>
 #include <vector>
 
-#include "mesh/mesh.h"
-#include "sort/sorter.h"
-#include "view/view.h"
-
 namespace vo::fuzz {
 
 class ByteReader {
-public:
+  public:
     ByteReader(const uint8_t* data, std::size_t size) : data_(data), size_(size) {}
     uint8_t byte() { return pos_ < size_ ? data_[pos_++] : 0; }
     double raw_double() {
@@ -44,7 +44,7 @@ public:
         return std::isfinite(d) ? d : 0.0;
     }
 
-private:
+  private:
     const uint8_t* data_;
     std::size_t size_, pos_ = 0;
 };
@@ -97,10 +97,14 @@ inline View decode_view(ByteReader& in, bool orthographic, int mode, int& tile) 
 
 inline CellType decode_cell_type(uint8_t b) {
     switch (b % 8) {
-        case 5: return CellType::pyramid;
-        case 6: return CellType::wedge;
-        case 7: return CellType::hexahedron;
-        default: return CellType::tetra;
+    case 5:
+        return CellType::pyramid;
+    case 6:
+        return CellType::wedge;
+    case 7:
+        return CellType::hexahedron;
+    default:
+        return CellType::tetra;
     }
 }
 
@@ -112,7 +116,8 @@ inline void decode_free_mesh(ByteReader& in, int mode, Mesh& m) {
         const CellType t = decode_cell_type(in.byte());
         std::array<int32_t, 8> ids{};
         for (int k = 0; k < vertex_count(t); ++k) ids[static_cast<std::size_t>(k)] = in.byte() % np;
-        m.add_cell(t, std::span<const int32_t>(ids.data(), static_cast<std::size_t>(vertex_count(t))));
+        m.add_cell(t,
+                   std::span<const int32_t>(ids.data(), static_cast<std::size_t>(vertex_count(t))));
     }
 }
 
@@ -142,16 +147,20 @@ inline void add_cube(Mesh& m, const std::array<int32_t, 8>& corner, uint8_t mask
 inline void decode_grid_mesh(ByteReader& in, Mesh& m) {
     const uint8_t dims = in.byte();
     const int nx = 1 + dims % 2, ny = 1 + (dims >> 1) % 2, nz = 1 + (dims >> 2) % 2;
-    auto index = [&](int i, int j, int k) { return static_cast<int32_t>(i + (nx + 1) * (j + (ny + 1) * k)); };
+    auto index = [&](int i, int j, int k) {
+        return static_cast<int32_t>(i + (nx + 1) * (j + (ny + 1) * k));
+    };
     for (int k = 0; k <= nz; ++k)
         for (int j = 0; j <= ny; ++j)
-            for (int i = 0; i <= nx; ++i) m.points.push_back(Vec3{2.0 * i, 2.0 * j, 2.0 * k} + jitter(in.byte()));
+            for (int i = 0; i <= nx; ++i)
+                m.points.push_back(Vec3{2.0 * i, 2.0 * j, 2.0 * k} + jitter(in.byte()));
     for (int k = 0; k < nz; ++k)
         for (int j = 0; j < ny; ++j)
             for (int i = 0; i < nx; ++i) {
                 std::array<int32_t, 8> corner{};
                 for (int c = 0; c < 8; ++c)
-                    corner[static_cast<std::size_t>(c)] = index(i + (c & 1), j + (c >> 1 & 1), k + (c >> 2 & 1));
+                    corner[static_cast<std::size_t>(c)] =
+                        index(i + (c & 1), j + (c >> 1 & 1), k + (c >> 2 & 1));
                 add_cube(m, corner, in.byte());
             }
 }
@@ -172,4 +181,4 @@ inline DecodedCase decode_case(ByteReader& in) {
     return dc;
 }
 
-}  // namespace vo::fuzz
+} // namespace vo::fuzz

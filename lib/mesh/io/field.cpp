@@ -3,6 +3,10 @@
 #include "core/check.h"
 #include "core/error.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace vo::io {
 
 bool FieldPicker::wants(const Scanner& at, Location loc, const std::string& name,
@@ -54,21 +58,33 @@ void FieldPicker::apply(Mesh& mesh) {
 }
 
 std::vector<double> spread_cell_values(const Mesh& mesh, std::span<const double> per_file_cell) {
+    auto value = [&](std::size_t c) {
+        return per_file_cell[static_cast<std::size_t>(mesh.file_id(c))];
+    };
+    // Finite values above 2^960 could overflow the sums: then every value is scaled by 2^-64
+    // (exact, but for values below 2^-958, which lose bits) and the means are scaled back,
+    // clamped to the finite range against rounding past DBL_MAX. Otherwise shift = 0 and the
+    // means are the plain ones.
+    double max_abs = 0;
+    for (std::size_t c = 0; c < mesh.num_cells(); ++c)
+        max_abs = std::max(max_abs, std::fabs(value(c)));
+    const int shift = max_abs > 0x1p960 ? 64 : 0;
     std::vector<double> sum(mesh.num_points(), 0.0);
     std::vector<int32_t> uses(mesh.num_points(), 0);
+    double mean = 0;
     for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
-        double v = per_file_cell[static_cast<std::size_t>(mesh.file_id(c))];
+        const double v = std::ldexp(value(c), -shift);
+        mean += v;
         for (int32_t p : mesh.cell(c)) {
             sum[static_cast<std::size_t>(p)] += v;
             ++uses[static_cast<std::size_t>(p)];
         }
     }
     // Points no stored cell uses get the mean over the stored cells: inside the field's range.
-    double mean = 0;
-    for (std::size_t c = 0; c < mesh.num_cells(); ++c)
-        mean += per_file_cell[static_cast<std::size_t>(mesh.file_id(c))];
     if (mesh.num_cells() > 0) mean /= static_cast<double>(mesh.num_cells());
-    for (std::size_t p = 0; p < sum.size(); ++p) sum[p] = uses[p] > 0 ? sum[p] / uses[p] : mean;
+    const double big = std::numeric_limits<double>::max();
+    for (std::size_t p = 0; p < sum.size(); ++p)
+        sum[p] = std::clamp(std::ldexp(uses[p] > 0 ? sum[p] / uses[p] : mean, shift), -big, big);
     return sum;
 }
 
