@@ -112,6 +112,11 @@ def vtk_seeds():
         body += b"\nFIELD FieldData 1\nu%25 1 13 vtktypeuint16\n" + be("H", list(range(13)))
         body += b"\nCELL_DATA 3\nCOLOR_SCALARS rgb 4\n" + bytes(range(12)) + b"\n"
         write(t, "hex_wedge_pyr_51_binary_%s.vtk" % fmt, body)
+    # Cell values near DBL_MAX averaged to points (the sums must not overflow).
+    write(t, "cell_data_huge.vtk",
+          head % ("4.2", "ASCII") + ascii_points(TET + [(1, 1, 1)]) +
+          "CELLS 2 10\n4 0 1 2 3\n4 1 2 3 4\nCELL_TYPES 2\n10\n10\n"
+          "CELL_DATA 2\nSCALARS big double\n1.7976931348623157e308 1.7e308\n")
     # Invalid: truncated binary block, a huge declared count, a bad cell type, a cell running
     # past its section, a missing section.
     write(t, "bad_truncated_binary.vtk", body[:150])  # inside the POINTS block
@@ -150,6 +155,10 @@ def ucd_seeds():
     write(t, "nodedata_model.inp",
           "4 1 3 0 1\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n0 7 tet 0 1 2 3\n"
           "2 1 2\nt, K\nv, m/s\n0 1 0 0\n1 2 0 0\n2 3 0 0\n3 4 0 0\n1 1\nmodel, x\n0 9\n")
+    # Cell data near -DBL_MAX.
+    write(t, "cell_data_huge.inp",
+          "5 2 0 1 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n5 1 1 1\n"
+          "1 0 tet 1 2 3 4\n2 0 tet 2 3 4 5\n1 1\nm, x\n1 -1.7976931348623157e308\n2 -1e308\n")
     # Invalid: duplicate node id, undefined node, a header that is too short, extreme ids.
     write(t, "bad_duplicate_id.inp", "4 1 0 0 0\n1 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n1 0 tet 1 2 3 1\n")
     write(t, "bad_undefined_node.inp", "4 1 0 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n1 0 tet 1 2 3 9\n")
