@@ -206,22 +206,24 @@ def mesh_sort_seeds():
     # Free meshes, integer coordinates 0..3 (mode 0): two tets sharing a face, seen from above.
     two_tets = bytes([5 - 4, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1, 2 - 1,
                       0, 0, 1, 2, 3, 0, 1, 2, 3, 4])
-    write(t, "free_two_tets_persp", bytes([0x00]) + view(16, 16, (1, 1, 3), 3, (1, 1, 0), 2, 40, 0, 3) + two_tets)
+    write(t, "free_two_tets_persp", bytes([0x00]) + view(16, 16, (1, 1, 3), 3, (1, 1, 0), 2, 40, 0, 3) + two_tets +
+          bytes([4]))  # and the power sort
     write(t, "free_two_tets_ortho", bytes([0x01]) + view(12, 9, (3, 0, 1), 2, (0, 1, 1), 4, 5, 31, 0) + two_tets)
     # Mode 1 (integers -8..7, byte % 16 - 8): a tet stack that overlaps in depth, MPVO only.
     stack = bytes([8 - 4] + [8, 8, 8, 10, 8, 8, 8, 10, 8, 8, 8, 10, 9, 9, 9, 11, 9, 9, 9, 11, 9, 9, 9, 11] + [3 - 1, 0, 0, 1, 2, 3, 1, 4, 5, 6, 7, 2, 0, 3, 5, 6])
-    write(t, "free_stack_mpvo", bytes([0x12]) + view(8, 8, (8, 8, 15), 4, (8, 8, 8), 2, 60, 0, 5) + stack)
+    write(t, "free_stack_mpvo", bytes([0x12]) + view(8, 8, (8, 8, 15), 4, (8, 8, 8), 2, 60, 0, 5) + stack +
+          bytes([2]))  # and the centroid sort
     # Grid meshes: 2x2x2 cubes of Kuhn tets, some jittered points and dropped tets, a hexahedron.
     jit = [0] * 27
     jit[13] = 1 + 27  # the centre point moves by (0, -1/2, -1/2)
     masks = [0, 0x21, 0, 0x80, 0, 0x3f, 0x02, 0]
     write(t, "grid_2x2x2_persp", bytes([0x08]) + view(16, 16, (3, 3, 3), 4, (2, 2, 2), 4, 45, 0, 4) +
-          bytes([7] + jit + masks))
+          bytes([7] + jit + masks + [1]))  # and MPVONC
     write(t, "grid_2x2x2_ortho_forced", bytes([0x0d]) + view(16, 13, (0, 1, 3), 4, (2, 2, 2), 7, 30, 40, 1, (0, 1, 2)) +
           bytes([7] + jit + masks))
     # Eye inside the grid (coordinates in sixteenths, mode 2), one cube.
     write(t, "grid_eye_inside", bytes([0x28]) + view(10, 10, (16, 16, 16), 1, (40, 16, 16), 4, 90, 0, 6) +
-          bytes([0, 5, 0, 0, 0, 0, 0, 0, 0, 0x10]))
+          bytes([0, 5, 0, 0, 0, 0, 0, 0, 0, 0x10, 3]))  # and centroid-vtk
     # Raw doubles (mode 3): a tet with large and tiny coordinates.
     pts = [(0.0, 0.0, 0.0), (1e150, 0.0, 0.0), (0.0, 1e-150, 0.0), (0.0, 0.0, 3.0)]
     raw = b"".join(struct.pack("<ddd", *p) for p in pts)

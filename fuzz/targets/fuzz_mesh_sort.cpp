@@ -1,8 +1,9 @@
 // libFuzzer target: the view-dependent pipeline on small meshes decoded from the input bytes
 // (mesh_decoder.h): Topology (an InputError is a valid outcome), then SxmpvoSorter for one
 // small view, then the invariants: Topology::validate, validate_order, every reported cycle
-// verified and well formed, cycle statistics consistent. Seeds: fuzz/corpus/fuzz_mesh_sort
-// (made by fuzz/corpus/make_mesh_sort_seeds.py).
+// verified and well formed, cycle statistics consistent; optionally one baseline sorter too
+// (a permutation of all cells). Seeds: fuzz/corpus/fuzz_mesh_sort
+// (made by fuzz/corpus/make_seeds.py).
 #include "core/error.h"
 #include "fuzz_common.h"
 #include "mesh_decoder.h"
@@ -67,6 +68,13 @@ void run_case(const DecodedCase& dc) {
     SortResult r = sorter.sort(*cam, dc.options);
     check_sort_result(*topo, r, dc.options);
     verify_with_oracle(*topo, *cam, r);
+    if (!dc.baseline.empty()) {
+        // The baselines promise a permutation of all cells (sort/baselines.h), nothing more.
+        const SortResult b = make_sorter(dc.baseline, *topo)->sort(*cam, dc.options);
+        validate_order(b.order, topo->num_cells());
+        check(b.stats.n == static_cast<int64_t>(topo->num_cells()), "baseline: stats.n",
+              dc.baseline);
+    }
 }
 
 } // namespace

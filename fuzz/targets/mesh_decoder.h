@@ -19,6 +19,7 @@
 //              2 * (i, j, k) moved by a jitter byte each (0: none; else (j % 3 - 1, j / 3 % 3 - 1,
 //              j / 9 % 3 - 1) / 2^(j / 27 % 4)); per cube a mask byte: bit 7 one hexahedron,
 //              else bits 0-5 drop Kuhn tetrahedra 0-5 (6 per cube, along the diagonal 0-7)
+//   baseline   b % 8: 1 mpvonc, 2 centroid, 3 centroid-vtk, 4 power also run; else none
 #include "mesh/mesh.h"
 #include "sort/sorter.h"
 #include "view/view.h"
@@ -28,6 +29,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace vo::fuzz {
@@ -54,6 +56,7 @@ struct DecodedCase {
     View view;
     SortOptions options;
     bool use_abuffer = true;
+    std::string baseline; // a baseline sorter to run too (sort/sorter.h names), or ""
 };
 
 inline double decode_coordinate(ByteReader& in, int mode) {
@@ -178,6 +181,9 @@ inline DecodedCase decode_case(ByteReader& in) {
         decode_grid_mesh(in, dc.mesh);
     else
         decode_free_mesh(in, mode, dc.mesh);
+    static constexpr const char* kBaselines[8] = {"",      "mpvonc", "centroid", "centroid-vtk",
+                                                  "power", "",       "",         ""};
+    dc.baseline = kBaselines[in.byte() % 8];
     return dc;
 }
 
