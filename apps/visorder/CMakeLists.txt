@@ -20,6 +20,7 @@ if(TARGET visorder_oracle)
   target_link_libraries(visorder_cli PUBLIC visorder_oracle)
   target_compile_definitions(visorder_cli PUBLIC VISORDER_WITH_ORACLE=1)
 endif()
+target_link_libraries(visorder_cli PUBLIC $<TARGET_NAME_IF_EXISTS:visorder_stability>)
 visorder_target_warnings(visorder_cli)
 
 add_executable(visorder ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
