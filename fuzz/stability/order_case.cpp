@@ -38,7 +38,7 @@ VariantResult run_variant(const MeshRig& rig, const Camera& cam, const TransferF
     SortOptions so;
     so.arith = arith;
     SortResult sr = rig.sorter().sort(cam, so);
-    v.sort_uncertain = sr.stats.exact.total();
+    v.sort_uncertain = sr.stats.exact.total(), v.sort_stats = sr.stats.exact;
     v.cyclic_components = sr.stats.cyclic_components;
     v.broken_relations = sr.stats.broken_relations;
     v.witnesses = static_cast<int64_t>(sr.cycles.size());
@@ -52,7 +52,7 @@ VariantResult run_variant(const MeshRig& rig, const Camera& cam, const TransferF
     ro.arith = arith;
     RenderStats rs;
     Image img = rig.renderer().render(cam, tf, &sr.order, ro, &rs);
-    v.render_uncertain = rs.exact.total();
+    v.render_uncertain = rs.exact.total(), v.render_stats = rs.exact;
     v.image_finite = finite_image(img);
     ImageError ie = compare_images(img, ref.image);
     v.image_max_abs = ie.max_abs, v.image_over_1e5 = ie.over_1e5, v.image_differing = ie.differing;
@@ -67,7 +67,7 @@ void for_each_number(V& v, F&& f) {
     f(v.violating_pixels), f(v.violating_pairs), f(v.image_max_abs), f(v.image_over_1e5);
     f(v.image_differing), f(v.image_finite), f(v.sort_uncertain), f(v.render_uncertain);
     f(v.cyclic_components), f(v.witnesses), f(v.witnesses_verified), f(v.broken_relations);
-    f(v.seconds);
+    f(v.seconds), f(v.sort_stats), f(v.render_stats);
 }
 
 std::string pack(const VariantResult& v) {

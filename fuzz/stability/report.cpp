@@ -81,12 +81,24 @@ std::string integration_table(const std::vector<IntegrationCase>& cases) {
     return t.str();
 }
 
+// The nonzero counters by predicate kind.
+void write_kinds(JsonWriter& w, const char* key, const ExactStats& st) {
+    w.key(key).begin_object();
+    for (int k = 0; k < kPredicateKinds; ++k)
+        if (st.uncertain[static_cast<std::size_t>(k)] > 0)
+            w.field(to_string(static_cast<PredicateKind>(k)), st.uncertain[static_cast<std::size_t>(k)]);
+    w.end_object();
+}
+
 void write_variant(JsonWriter& w, const VariantResult& v) {
     w.begin_object().field("error", v.error).field("violating_pixels", v.violating_pixels);
     w.field("violating_pairs", v.violating_pairs).field("image_max_abs", v.image_max_abs);
     w.field("image_pixels_over_1e-5", v.image_over_1e5).field("image_pixels_differing", v.image_differing);
     w.field("image_finite", v.image_finite).field("sort_uncertain", v.sort_uncertain);
-    w.field("render_uncertain", v.render_uncertain).field("cyclic_components", v.cyclic_components);
+    w.field("render_uncertain", v.render_uncertain);
+    write_kinds(w, "sort_by_kind", v.sort_stats);
+    write_kinds(w, "render_by_kind", v.render_stats);
+    w.field("cyclic_components", v.cyclic_components);
     w.field("witnesses", v.witnesses).field("witnesses_verified", v.witnesses_verified);
     w.field("broken_relations", v.broken_relations).field("seconds", v.seconds).end_object();
 }

@@ -17,6 +17,8 @@
 //
 // Every number here is measured, not asserted: checks() turns the results into the list of
 // properties that must hold (and the tests and the command's exit status use it).
+#include "predicates/predicates.h"
+
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -43,6 +45,7 @@ struct VariantResult {
     bool image_finite = true;       // no NaN or Inf in the rendered image
     uint64_t sort_uncertain = 0;    // ExactStats::total() of the sort: filter failures
     uint64_t render_uncertain = 0;  // ... of the render
+    ExactStats sort_stats, render_stats; // the same per predicate kind
     int64_t cyclic_components = 0;  // strongly connected components the sorter reported
     int64_t witnesses = 0;          // witness cycles it listed
     int64_t witnesses_verified = 0; // ... of which every step was re-checked exactly

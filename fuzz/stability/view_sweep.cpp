@@ -79,12 +79,24 @@ std::vector<NamedCaseView> axis_views(const Bounds3& box, int size, bool quick) 
     return out;
 }
 
+// Fields of view up to 90 degrees framing the mesh from outside; 90 to 179 degrees from a point
+// inside the mesh's box (framed from outside, a 179-degree view puts every pixel ray more than 70
+// degrees off axis, past the mesh).
 std::vector<NamedCaseView> fov_views(const Bounds3& box, int size, bool quick) {
-    const std::vector<double> fovs = quick ? std::vector<double>{1e-3, 1, 90, 179}
-                                           : std::vector<double>{1e-3, 1e-2, 0.1, 1, 10, 30, 90, 150, 179};
+    const std::vector<double> framed = quick ? std::vector<double>{1e-3, 1, 90}
+                                             : std::vector<double>{1e-3, 1e-2, 0.1, 1, 10, 30, 90};
+    const std::vector<double> inside = quick ? std::vector<double>{179} : std::vector<double>{90, 150, 179};
     std::vector<NamedCaseView> out;
-    for (double f : fovs)
+    for (double f : framed)
         out.push_back({"fov", real_text(f) + " deg", dyadic_view(box, generic_direction(), size, Projection::perspective, f)});
+    const Vec3 e = box.extent();
+    Vec3 eye = box.lo + Vec3{0.37 * e.x, 0.41 * e.y, 0.53 * e.z};
+    for (int a = 0; a < 3; ++a) eye[a] = dyadic(eye[a], 20);
+    for (double f : inside) {
+        View v = dyadic_view(box, generic_direction(), size, Projection::perspective, f);
+        v.eye = eye, v.target = eye + generic_direction();
+        out.push_back({"fov-inside", real_text(f) + " deg", v});
+    }
     return out;
 }
 

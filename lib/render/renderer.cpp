@@ -94,6 +94,9 @@ private:
     void gather(int32_t cell);
     void segment(int32_t cell, int i, int j, double t_in, double s_in, double t_out, double s_out);
     void eye_segments(int32_t cell, const std::vector<std::pair<int, int>>& exits);
+    void find_supporting(const Vec3* verts, int nv);
+    const CellTri* triangle_through_eye();
+    bool ray_in_supporting_plane(int i, int j);
 
     const Topology& topo_;
     const PixelGrid& grid_;
@@ -107,6 +110,7 @@ private:
     RenderStats stats_;
     double constant_;
     std::vector<CellTri> tris_;
+    std::vector<std::size_t> supporting_;  // edge-on triangles of tris_ whose plane supports the cell
     std::vector<std::pair<int, int>> exits_;
     TriangleScan scan_;
 };
@@ -136,7 +140,47 @@ void BandRenderer::gather(int32_t cell) {
                                  sign_of(ext_facing_[static_cast<std::size_t>(*e)])));
 }
 
+// Filtered exact: whether the triangle's points are collinear (all three coordinate projections).
+bool degenerate_triangle(const CellTri& t, ExactContext& ctx) {
+    auto zero = [&](int a, int b) {
+        return orient2d({t.v[0][a], t.v[0][b]}, {t.v[1][a], t.v[1][b]}, {t.v[2][a], t.v[2][b]}, ctx) == Sign::zero;
+    };
+    return zero(0, 1) && zero(1, 2) && zero(2, 0);
+}
+
+// Filtered exact: the cell's edge-on triangles whose plane supports the cell (no vertex strictly
+// outside). A pixel ray lying in such a plane meets no interior point of the cell, only its
+// boundary (SPEC §2: a graze, as the oracle decides), although the top-left rule gives it an
+// entry and an exit triangle.
+void BandRenderer::find_supporting(const Vec3* verts, int nv) {
+    supporting_.clear();
+    for (std::size_t k = 0; k < tris_.size(); ++k) {
+        const CellTri& t = tris_[k];
+        if (t.facing != Sign::zero || degenerate_triangle(t, ctx_)) continue;
+        bool supports = true;
+        for (int v = 0; v < nv && supports; ++v)
+            supports = orient3d(t.v[0], t.v[1], t.v[2], verts[v], ctx_) != Sign::positive;
+        if (supports) supporting_.push_back(k);
+    }
+}
+
+// Filtered exact: whether the ray of pixel (i, j) lies in the plane of a supporting edge-on
+// triangle (perspective: the eye is in the plane, so the direction must be; orthographic: the
+// view direction is in the plane, so the origin must be).
+bool BandRenderer::ray_in_supporting_plane(int i, int j) {
+    if (supporting_.empty()) return false;
+    const Ray r = grid_.ray(i, j);
+    for (std::size_t k : supporting_) {
+        const CellTri& t = tris_[k];
+        Sign s = grid_.perspective() ? orient_dir(t.v[0], t.v[1], t.v[2], r.dir, ctx_)
+                                     : orient3d(t.v[0], t.v[1], t.v[2], r.origin, ctx_);
+        if (s == Sign::zero) return true;
+    }
+    return false;
+}
+
 void BandRenderer::segment(int32_t, int i, int j, double t_in, double s_in, double t_out, double s_out) {
+    if (ray_in_supporting_plane(i, j)) return;  // a graze: the ray misses the interior
     Ray r = grid_.ray(i, j);
     double len = (t_out - t_in) * length(r.dir);
     if (!(len > 0)) return;  // a graze: zero contribution
@@ -168,6 +212,8 @@ void BandRenderer::segment(int32_t, int i, int j, double t_in, double s_in, doub
 // orientation, zeros allowed; the first such triangle in the cell's list), as the oracle does.
 void BandRenderer::eye_segments(int32_t cell, const std::vector<std::pair<int, int>>& exits) {
     const Vec3& eye = grid_.camera().eye();
+    const CellTri* at_eye = nullptr;
+    bool at_eye_known = false;
     for (auto [i, j] : exits) {
         ++stats_.eye_segments;
         Ray r = grid_.ray(i, j);
@@ -186,6 +232,10 @@ void BandRenderer::eye_segments(int32_t cell, const std::vector<std::pair<int, i
                 break;
             }
         }
+        if (!entry) {  // the eye on the cell's boundary: the same triangle for every pixel
+            if (!at_eye_known) at_eye = triangle_through_eye(), at_eye_known = true;
+            entry = at_eye;
+        }
         std::size_t p = acc_.px(i, j);
         double t_out = acc_.exit_t[p], s_out = acc_.exit_s[p];
         double s_in = s_out;
@@ -197,6 +247,22 @@ void BandRenderer::eye_segments(int32_t cell, const std::vector<std::pair<int, i
     }
 }
 
+// Filtered exact: the first non-degenerate triangle of the cell whose closed triangle contains
+// the eye (the eye on the cell's boundary: at a vertex, on an edge or a face). A line through the
+// eye that crosses no triangle behind the eye enters the cell there, at t = 0 (the oracle's
+// entry plane hit at the eye).
+const CellTri* BandRenderer::triangle_through_eye() {
+    const Vec3& eye = grid_.camera().eye();
+    for (const CellTri& t : tris_) {
+        if (t.facing != Sign::zero || degenerate_triangle(t, ctx_)) continue;
+        bool inside = true;  // ((v[k+1] - v[k]) x (eye - v[k])) . N >= 0 for each edge
+        for (int k = 0; k < 3 && inside; ++k)
+            inside = cross_dot(t.v[k], t.v[(k + 1) % 3], eye, t.v[0], t.v[1], t.v[2], ctx_) != Sign::negative;
+        if (inside) return &t;
+    }
+    return nullptr;
+}
+
 void BandRenderer::draw(int32_t cell) {
     if (topo_.status(static_cast<std::size_t>(cell)) == CellStatus::degenerate) return;
     gather(cell);
@@ -204,6 +270,7 @@ void BandRenderer::draw(int32_t cell) {
     auto ids = topo_.mesh().cell(static_cast<std::size_t>(cell));
     int nv = 0;
     for (int32_t v : ids) verts[nv++] = topo_.mesh().points[static_cast<std::size_t>(v)];
+    find_supporting(verts, nv);
     bool any_front = false;
     for (const CellTri& t : tris_) any_front = any_front || t.facing == Sign::positive;
     bool exact_rect;

@@ -5,6 +5,8 @@
 // triangle and leaves through a back-facing one, the scalar is interpolated on both
 // (raster/ray_hit.h, shared with the oracle), the segment is integrated (render/integrator.h)
 // and composited: C = C_seg + (1 - a_seg) C. Perspective cells around the eye start at t = 0.
+// A pixel ray lying in a supporting face plane of a cell (a face exactly edge-on, the ray along
+// it) meets no interior point: it gets no segment there (SPEC §2, as the oracle).
 // The X-ray and maximum-intensity modes are order-independent and take no order (no sort runs).
 #include <cstdint>
 #include <string>
