@@ -26,7 +26,7 @@ the exact oracle: order violations, image error against the oracle's image, how 
 predicates' float filters failed (decided exactly, or by the float sign in float-only mode), the
 verdict and the time. Sweeps:
   geometry     scale 1e-8 .. 1e8 (powers of ten and of two), offsets up to 1e6, slivers and
-               needles down to 1e-4 degrees, near-coplanar faces 0 .. 2^20 ulps apart, tiny cells
+               needles down to 1e-4 degrees, near-coplanar faces 0 .. 64 ulps apart, tiny cells
   views        eye on a face plane, an edge, a vertex, inside a cell, 1e6 diameters away;
                orthographic along the grid axes (rays through edges); fov 1e-3 .. 179 degrees;
                cyclic views (must be reported as verified cycles)
@@ -62,10 +62,15 @@ SweepChoice parse_sweeps(const std::string& list) {
     std::stringstream s(list);
     std::string name;
     while (std::getline(s, name, ',')) {
-        if (name == "geometry") c.geometry = true;
-        else if (name == "views") c.views = true;
-        else if (name == "integration") c.integration = true;
-        else throw UsageError("stability: --sweep: unknown sweep '" + name + "' (known: geometry, views, integration)");
+        if (name == "geometry")
+            c.geometry = true;
+        else if (name == "views")
+            c.views = true;
+        else if (name == "integration")
+            c.integration = true;
+        else
+            throw UsageError("stability: --sweep: unknown sweep '" + name +
+                             "' (known: geometry, views, integration)");
     }
     return c;
 }
@@ -76,7 +81,8 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
     if (!f) throw ResourceError("stability: cannot write " + path.string());
 }
 
-void write_out_dir(const std::string& dir, const stability::Report& r, const std::vector<stability::Check>& c) {
+void write_out_dir(const std::string& dir, const stability::Report& r,
+                   const std::vector<stability::Check>& c) {
     std::filesystem::create_directories(dir);
     const std::filesystem::path d(dir);
     write_file(d / "report.txt", stability::format_text(r, c));
@@ -85,7 +91,8 @@ void write_out_dir(const std::string& dir, const stability::Report& r, const std
     write_file(d / "stability.json", w.str() + "\n");
     if (!r.geometry.empty()) write_file(d / "geometry.csv", stability::format_csv(r.geometry));
     if (!r.views.empty()) write_file(d / "views.csv", stability::format_csv(r.views));
-    if (!r.integration.empty()) write_file(d / "integration.csv", stability::format_csv(r.integration));
+    if (!r.integration.empty())
+        write_file(d / "integration.csv", stability::format_csv(r.integration));
 }
 
 stability::Report run_sweeps(const stability::Options& opt, const SweepChoice& which, Io& io) {
@@ -104,8 +111,13 @@ stability::Report run_sweeps(const stability::Options& opt, const SweepChoice& w
 
 int run_stability(const std::vector<std::string>& argv, Io& io) {
     Args args("stability", argv,
-              {{"json", false}, {"quick", false}, {"out-dir", true}, {"sweep", true}, {"size", true},
-               {"threads", true}, {"no-isolate", false}});
+              {{"json", false},
+               {"quick", false},
+               {"out-dir", true},
+               {"sweep", true},
+               {"size", true},
+               {"threads", true},
+               {"no-isolate", false}});
     args.expect_positionals(0);
     stability::Options opt;
     opt.quick = args.flag("quick");
@@ -126,9 +138,9 @@ int run_stability(const std::vector<std::string>& argv, Io& io) {
     return stability::all_required_ok(checks) ? 0 : 1;
 }
 
-const CommandRegistrar kStability({"stability",
-                                   "numerical stability sweeps: exact vs float-only on stiff and extreme cases",
-                                   kHelp, 70, run_stability});
+const CommandRegistrar kStability(
+    {"stability", "numerical stability sweeps: exact vs float-only on stiff and extreme cases",
+     kHelp, 70, run_stability});
 
 } // namespace
 

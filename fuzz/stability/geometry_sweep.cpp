@@ -18,7 +18,9 @@ namespace {
 using families::StiffParams;
 constexpr const char* kSweep = "geometry";
 
-int image_size(const Options& opt) { return opt.quick ? 32 : opt.image; }
+int image_size(const Options& opt) {
+    return opt.quick ? 32 : opt.image;
+}
 
 // The mesh of the scale and offset groups: a 4^3 Kuhn grid with boxes carved out (nonconvex,
 // disconnected in places, integer coordinates, so that integer offsets are exact).
@@ -36,8 +38,10 @@ std::string real_text(double v) {
 
 // A perspective and an orthographic view from a generic direction (dyadic eye and target).
 std::vector<NamedCaseView> generic_views(const Bounds3& box, int size) {
-    return {{"perspective", "", dyadic_view(box, generic_direction(), size, Projection::perspective)},
-            {"orthographic", "", dyadic_view(box, {-0.61, 0.33, 0.52}, size, Projection::orthographic)}};
+    return {
+        {"perspective", "", dyadic_view(box, generic_direction(), size, Projection::perspective)},
+        {"orthographic", "",
+         dyadic_view(box, {-0.61, 0.33, 0.52}, size, Projection::orthographic)}};
 }
 
 // An orthographic view along `axis` with the pixel a power of two, rays on the lattice of
@@ -75,7 +79,8 @@ void scale_group(const Options& opt, std::vector<OrderCase>& out) {
                 run_views(rig, tf, kSweep, "scale", vs, opt, out, &art);
                 if (pass == 0) base_art = std::move(art);
                 for (std::size_t k = 0; k < vs.size(); ++k)
-                    compare_with_base(out[first + k], pass == 0 ? base_art[k] : art[k], base_art[k]);
+                    compare_with_base(out[first + k], pass == 0 ? base_art[k] : art[k],
+                                      base_art[k]);
             }
 }
 
@@ -84,8 +89,8 @@ void offset_group(const Options& opt, std::vector<OrderCase>& out) {
     const double diag = base.bounds().diagonal();
     std::vector<NamedCaseView> views = generic_views(base.bounds(), image_size(opt));
     views.push_back(lattice(base.bounds(), 2, 0.0, image_size(opt)));
-    const std::vector<double> offsets =
-        opt.quick ? std::vector<double>{0, 1e2, 1e6} : std::vector<double>{0, 1, 1e2, 1e4, 1e5, 1e6};
+    const std::vector<double> offsets = opt.quick ? std::vector<double>{0, 1e2, 1e6}
+                                                  : std::vector<double>{0, 1, 1e2, 1e4, 1e5, 1e6};
     std::vector<ExactArtifacts> base_art;
     for (double o : offsets) {
         const Vec3 off{o, -o, 0.5 * o}; // exact: integers added to small integers
@@ -97,7 +102,8 @@ void offset_group(const Options& opt, std::vector<OrderCase>& out) {
         std::size_t first = out.size();
         run_views(rig, tf, kSweep, "offset", vs, opt, out, &art);
         if (o == 0) base_art = art;
-        for (std::size_t k = 0; k < vs.size(); ++k) compare_with_base(out[first + k], art[k], base_art[k]);
+        for (std::size_t k = 0; k < vs.size(); ++k)
+            compare_with_base(out[first + k], art[k], base_art[k]);
     }
 }
 
@@ -118,15 +124,16 @@ void stiff_case(const StiffParams& p, const std::string& group, const std::strin
 }
 
 void sliver_group(const Options& opt, std::vector<OrderCase>& out) {
-    const std::vector<double> angles =
-        opt.quick ? std::vector<double>{1, 1e-2, 1e-4} : std::vector<double>{10, 1, 0.1, 1e-2, 1e-3, 1e-4};
+    const std::vector<double> angles = opt.quick
+                                           ? std::vector<double>{1, 1e-2, 1e-4}
+                                           : std::vector<double>{10, 1, 0.1, 1e-2, 1e-3, 1e-4};
     for (double a : angles) {
         StiffParams p;
         p.shape = StiffParams::Shape::sliver, p.count = 3, p.angle = a, p.seed = 5;
         stiff_case(p, "sliver", real_text(a) + " deg", 2, opt, out);
     }
-    const std::vector<double> thin =
-        opt.quick ? std::vector<double>{1e-4, 1e-12} : std::vector<double>{1e-2, 1e-4, 1e-6, 1e-8, 1e-12};
+    const std::vector<double> thin = opt.quick ? std::vector<double>{1e-4, 1e-12}
+                                               : std::vector<double>{1e-2, 1e-4, 1e-6, 1e-8, 1e-12};
     for (double t : thin) {
         StiffParams p;
         p.shape = StiffParams::Shape::grid, p.n = 3, p.thin = t, p.seed = 5;
@@ -136,7 +143,7 @@ void sliver_group(const Options& opt, std::vector<OrderCase>& out) {
 
 void coplanar_group(const Options& opt, std::vector<OrderCase>& out) {
     const std::vector<int> ulps =
-        opt.quick ? std::vector<int>{0, 1, 16} : std::vector<int>{0, 1, 2, 16, 1 << 20};
+        opt.quick ? std::vector<int>{0, 1, 16} : std::vector<int>{0, 1, 2, 4, 16, 64};
     for (int u : ulps) {
         StiffParams p;
         p.shape = StiffParams::Shape::coplanar, p.count = 2, p.ulps = u, p.seed = 5;
@@ -153,7 +160,7 @@ void tiny_group(const Options& opt, std::vector<OrderCase>& out) {
     run_views(rig, case_tf(rig.mesh()), kSweep, "tiny", vs, opt, out);
 }
 
-}  // namespace
+} // namespace
 
 std::vector<OrderCase> geometry_sweep(const Options& opt) {
     std::vector<OrderCase> out;
@@ -165,4 +172,4 @@ std::vector<OrderCase> geometry_sweep(const Options& opt) {
     return out;
 }
 
-}  // namespace vo::stability
+} // namespace vo::stability

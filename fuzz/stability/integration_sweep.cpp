@@ -31,11 +31,13 @@ TransferFunction tf_of(std::vector<ControlPoint> pts, const char* name) {
 struct Tfs {
     TransferFunction linear = tf_of({{0, 0.2, 0.5, 0.9, 1}, {1, 0.9, 0.4, 0.1, 3}}, "linear");
     TransferFunction steep = tf_of({{0, 0.2, 0.5, 0.9, 1e-3}, {1, 0.9, 0.4, 0.1, 1e3}}, "steep");
-    TransferFunction jump = tf_of(
-        {{0, 0.1, 0.8, 0.3, 0.5}, {0.5, 0.2, 0.7, 0.3, 0.5}, {0.5, 0.9, 0.1, 0.6, 8}, {1, 1, 0.2, 0.1, 2}},
-        "jump");
-    TransferFunction zero = tf_of({{0, 0.5, 0.5, 0.5, 0}, {0.5, 0.5, 0.5, 0.5, 0}, {1, 0.9, 0.3, 0.2, 4}},
-                                  "zero below 0.5");
+    TransferFunction jump = tf_of({{0, 0.1, 0.8, 0.3, 0.5},
+                                   {0.5, 0.2, 0.7, 0.3, 0.5},
+                                   {0.5, 0.9, 0.1, 0.6, 8},
+                                   {1, 1, 0.2, 0.1, 2}},
+                                  "jump");
+    TransferFunction zero = tf_of(
+        {{0, 0.5, 0.5, 0.5, 0}, {0.5, 0.5, 0.5, 0.5, 0}, {1, 0.9, 0.3, 0.2, 4}}, "zero below 0.5");
 };
 
 std::string real_text(double v) {
@@ -66,7 +68,8 @@ void depth_cases(const Tfs& t, bool quick, std::vector<SegmentSpec>& out) {
 // Entry and exit scalars equal, or one ulp apart either way, at several depths.
 void last_digit_cases(const Tfs& t, bool quick, std::vector<SegmentSpec>& out) {
     for (double x : {0.3, 0.75}) {
-        for (double D : quick ? std::vector<double>{1e-9, 1, 1e3} : std::vector<double>{1e-12, 1e-9, 1e-3, 1, 30, 1e3}) {
+        for (double D : quick ? std::vector<double>{1e-9, 1, 1e3}
+                              : std::vector<double>{1e-12, 1e-9, 1e-3, 1, 30, 1e3}) {
             const double up = std::nextafter(x, 2.0), down = std::nextafter(x, -1.0);
             const double len = D / t.linear.tau(x);
             const std::string p = "s " + real_text(x) + ", D " + real_text(D);
@@ -81,11 +84,14 @@ void last_digit_cases(const Tfs& t, bool quick, std::vector<SegmentSpec>& out) {
 // Segments across, from, to and at the jump of `jump`, and through the zero-extinction range.
 void jump_cases(const Tfs& t, bool quick, std::vector<SegmentSpec>& out) {
     const double below = std::nextafter(0.5, 0.0), above = std::nextafter(0.5, 1.0);
-    const std::pair<double, double> ends[] = {{0.2, 0.8}, {0.8, 0.2}, {0.5, 0.8}, {0.5, 0.2}, {0.2, 0.5},
-                                              {0.8, 0.5}, {0.5, 0.5}, {below, 0.5}, {0.5, below}, {above, below}};
-    for (double L : quick ? std::vector<double>{1e-6, 1, 100} : std::vector<double>{1e-9, 1e-6, 1e-2, 1, 10, 100}) {
+    const std::pair<double, double> ends[] = {{0.2, 0.8},   {0.8, 0.2},    {0.5, 0.8}, {0.5, 0.2},
+                                              {0.2, 0.5},   {0.8, 0.5},    {0.5, 0.5}, {below, 0.5},
+                                              {0.5, below}, {above, below}};
+    for (double L : quick ? std::vector<double>{1e-6, 1, 100}
+                          : std::vector<double>{1e-9, 1e-6, 1e-2, 1, 10, 100}) {
         for (auto [a, b] : ends)
-            out.push_back({"jumps", exact_text(a) + " -> " + exact_text(b), "L " + real_text(L), &t.jump, a, b, L});
+            out.push_back({"jumps", exact_text(a) + " -> " + exact_text(b), "L " + real_text(L),
+                           &t.jump, a, b, L});
         out.push_back({"jumps", "zero tau then rising", "L " + real_text(L), &t.zero, 0.1, 0.9, L});
         out.push_back({"jumps", "zero tau only", "L " + real_text(L), &t.zero, 0.1, 0.4, L});
         out.push_back({"jumps", "into zero tau", "L " + real_text(L), &t.zero, 0.9, 0.5, L});
@@ -110,7 +116,8 @@ bool finite(const SegmentRGBA& c) {
 // counts as an infinite error.
 double max_rel_error(const SegmentRGBA& got, const ref::RefRGBA& want) {
     double e = 0;
-    for (auto [g, w] : {std::pair{got.r, &want.r}, {got.g, &want.g}, {got.b, &want.b}, {got.a, &want.a}}) {
+    for (auto [g, w] :
+         {std::pair{got.r, &want.r}, {got.g, &want.g}, {got.b, &want.b}, {got.a, &want.a}}) {
         if (!std::isfinite(g)) return INFINITY;
         e = std::max(e, ref::rel_error(g, *w));
     }
@@ -141,7 +148,7 @@ IntegrationCase run_case(const SegmentSpec& s, int reps) {
     return c;
 }
 
-}  // namespace
+} // namespace
 
 std::vector<IntegrationCase> integration_sweep(const Options& opt) {
     const Tfs tfs;
@@ -155,4 +162,4 @@ std::vector<IntegrationCase> integration_sweep(const Options& opt) {
     return out;
 }
 
-}  // namespace vo::stability
+} // namespace vo::stability

@@ -1,14 +1,13 @@
 #include "stability/isolate.h"
 
-#include <poll.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace vo::stability {
 
@@ -75,18 +74,22 @@ std::string last_line(const std::string& s) {
     std::size_t end = s.find_last_not_of("\n");
     if (end == std::string::npos) return "";
     std::size_t begin = s.rfind('\n', end);
-    return s.substr(begin == std::string::npos ? 0 : begin + 1, end + 1 - (begin == std::string::npos ? 0 : begin + 1));
+    return s.substr(begin == std::string::npos ? 0 : begin + 1,
+                    end + 1 - (begin == std::string::npos ? 0 : begin + 1));
 }
 
 IsolatedRun from_message(const std::string& msg) {
     IsolatedRun r;
-    if (!msg.empty() && msg[0] == 'K') r.ok = true, r.payload = msg.substr(1);
-    else if (!msg.empty() && msg[0] == 'E') r.error = "exception: " + msg.substr(1);
-    else r.error = "no result from the child process";
+    if (!msg.empty() && msg[0] == 'K')
+        r.ok = true, r.payload = msg.substr(1);
+    else if (!msg.empty() && msg[0] == 'E')
+        r.error = "exception: " + msg.substr(1);
+    else
+        r.error = "no result from the child process";
     return r;
 }
 
-}  // namespace
+} // namespace
 
 IsolatedRun run_isolated(const std::function<std::string()>& fn, bool isolate, int timeout_s) {
     if (!isolate) {
@@ -120,9 +123,10 @@ IsolatedRun run_isolated(const std::function<std::string()>& fn, bool isolate, i
         int sig = WTERMSIG(status);
         if (sig == SIGALRM) return {false, "", "timeout after " + std::to_string(timeout_s) + " s"};
         std::string line = last_line(err);
-        return {false, "", "crash (signal " + std::to_string(sig) + ")" + (line.empty() ? "" : ": " + line)};
+        return {false, "",
+                "crash (signal " + std::to_string(sig) + ")" + (line.empty() ? "" : ": " + line)};
     }
     return from_message(out);
 }
 
-}  // namespace vo::stability
+} // namespace vo::stability

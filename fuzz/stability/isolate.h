@@ -9,13 +9,13 @@
 namespace vo::stability {
 
 struct IsolatedRun {
-    bool ok = false;      // the child returned normally
-    std::string payload;  // what it returned (when ok)
-    std::string error;    // otherwise: the exception's message, "crash (signal N): ...", "timeout"
+    bool ok = false;     // the child returned normally
+    std::string payload; // what it returned (when ok)
+    std::string error;   // otherwise: the exception's message, "crash (signal N): ...", "timeout"
 };
 
 // Runs fn() in a child (or in this process when isolate is false, catching exceptions only).
 // The child is killed after timeout_s seconds.
 IsolatedRun run_isolated(const std::function<std::string()>& fn, bool isolate, int timeout_s = 120);
 
-}  // namespace vo::stability
+} // namespace vo::stability

@@ -33,7 +33,7 @@ double exp_quadratic_integral(double A, double k) {
            (erfi_series((m - A) / r) + erfi_series(A / r));
 }
 
-}  // namespace
+} // namespace
 
 EmissionWeights naive_weights(double A, double B) {
     EmissionWeights w;
@@ -68,4 +68,4 @@ SegmentRGBA naive_segment(const TransferFunction& tf, double s0, double s1, doub
     return acc;
 }
 
-}  // namespace vo::stability
+} // namespace vo::stability

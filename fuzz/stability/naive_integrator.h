@@ -19,4 +19,4 @@ EmissionWeights naive_weights(double depth_front, double depth_back);
 // composited front to back, every piece by naive_weights.
 SegmentRGBA naive_segment(const TransferFunction& tf, double s0, double s1, double length);
 
-}  // namespace vo::stability
+} // namespace vo::stability

@@ -72,7 +72,8 @@ void for_each_number(V& v, F&& f) {
 
 std::string pack(const VariantResult& v) {
     std::string out;
-    for_each_number(v, [&](const auto& x) { out.append(reinterpret_cast<const char*>(&x), sizeof x); });
+    for_each_number(
+        v, [&](const auto& x) { out.append(reinterpret_cast<const char*>(&x), sizeof x); });
     return out;
 }
 
@@ -87,7 +88,7 @@ VariantResult unpack(const std::string& bytes) {
     return v;
 }
 
-}  // namespace
+} // namespace
 
 OrderCase run_order_case(const MeshRig& rig, const View& view, const TransferFunction& tf,
                          const CaseLabel& label, const Options& opt, ExactArtifacts* keep) {
@@ -104,10 +105,12 @@ OrderCase run_order_case(const MeshRig& rig, const View& view, const TransferFun
     c.pixels = static_cast<int64_t>(view.width) * view.height;
     for (std::size_t p = 0; p + 1 < ref.lists.offsets.size(); ++p)
         c.covered += ref.lists.offsets[p + 1] > ref.lists.offsets[p] ? 1 : 0;
-    c.oracle_cyclic = order_from_lists(ref.lists, rig.topology().num_cells()).empty() && c.cells > 0;
+    c.oracle_cyclic =
+        order_from_lists(ref.lists, rig.topology().num_cells()).empty() && c.cells > 0;
     c.exact = run_variant(rig, cam, tf, ref, Arith::exact, keep);
     IsolatedRun f = run_isolated(
-        [&] { return pack(run_variant(rig, cam, tf, ref, Arith::float_only, nullptr)); }, opt.isolate);
+        [&] { return pack(run_variant(rig, cam, tf, ref, Arith::float_only, nullptr)); },
+        opt.isolate);
     c.floats = f.ok ? unpack(f.payload) : VariantResult{};
     if (!f.ok) c.floats.error = f.error;
     return c;
@@ -129,4 +132,4 @@ TransferFunction case_tf(const Mesh& m, double optical_depth, double diagonal) {
     return default_tf(lo, hi, optical_depth / diag);
 }
 
-}  // namespace vo::stability
+} // namespace vo::stability

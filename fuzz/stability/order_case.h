@@ -19,7 +19,7 @@ namespace vo::stability {
 
 // The view-independent structures of one mesh. Not copyable (they refer to each other).
 class MeshRig {
-public:
+  public:
     explicit MeshRig(Mesh mesh);
     MeshRig(const MeshRig&) = delete;
     MeshRig& operator=(const MeshRig&) = delete;
@@ -30,7 +30,7 @@ public:
     const SxmpvoSorter& sorter() const { return *sorter_; }
     const Renderer& renderer() const { return *renderer_; }
 
-private:
+  private:
     std::unique_ptr<Mesh> mesh_;
     std::unique_ptr<Topology> topo_;
     std::unique_ptr<Oracle> oracle_;

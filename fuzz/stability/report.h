@@ -18,4 +18,4 @@ void write_json(JsonWriter& w, const Report& r, const std::vector<Check>& checks
 std::string format_csv(const std::vector<OrderCase>& cases);
 std::string format_csv(const std::vector<IntegrationCase>& cases);
 
-}  // namespace vo::stability
+} // namespace vo::stability

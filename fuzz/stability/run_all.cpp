@@ -14,4 +14,4 @@ Report run_all(const Options& opt) {
     return r;
 }
 
-}  // namespace vo::stability
+} // namespace vo::stability

@@ -36,47 +36,47 @@ struct Options {
 // One arithmetic variant of one order case: SXMPVO sort, order check against the oracle's exact
 // pixel lists, software render in that order, image against the oracle's reference image.
 struct VariantResult {
-    std::string error;              // exception or crash (empty when it ran)
-    int64_t violating_pixels = 0;   // pixels whose list the order contradicts
-    int64_t violating_pairs = 0;    // consecutive segment pairs out of order
-    double image_max_abs = 0;       // |render - oracle image|, max over pixels and channels
-    int64_t image_over_1e5 = 0;     // pixels with a channel off by more than 1e-5
-    int64_t image_differing = 0;    // pixels not bit-identical
-    bool image_finite = true;       // no NaN or Inf in the rendered image
-    uint64_t sort_uncertain = 0;    // ExactStats::total() of the sort: filter failures
-    uint64_t render_uncertain = 0;  // ... of the render
+    std::string error;                   // exception or crash (empty when it ran)
+    int64_t violating_pixels = 0;        // pixels whose list the order contradicts
+    int64_t violating_pairs = 0;         // consecutive segment pairs out of order
+    double image_max_abs = 0;            // |render - oracle image|, max over pixels and channels
+    int64_t image_over_1e5 = 0;          // pixels with a channel off by more than 1e-5
+    int64_t image_differing = 0;         // pixels not bit-identical
+    bool image_finite = true;            // no NaN or Inf in the rendered image
+    uint64_t sort_uncertain = 0;         // ExactStats::total() of the sort: filter failures
+    uint64_t render_uncertain = 0;       // ... of the render
     ExactStats sort_stats, render_stats; // the same per predicate kind
-    int64_t cyclic_components = 0;  // strongly connected components the sorter reported
-    int64_t witnesses = 0;          // witness cycles it listed
-    int64_t witnesses_verified = 0; // ... of which every step was re-checked exactly
-    int64_t broken_relations = 0;   // relations ignored to complete the order
+    int64_t cyclic_components = 0;       // strongly connected components the sorter reported
+    int64_t witnesses = 0;               // witness cycles it listed
+    int64_t witnesses_verified = 0;      // ... of which every step was re-checked exactly
+    int64_t broken_relations = 0;        // relations ignored to complete the order
     bool reported_cycle() const { return cyclic_components > 0 || broken_relations > 0; }
-    double seconds = 0;             // sort + check + render
+    double seconds = 0; // sort + check + render
 };
 
 // How a variant did (verdict()).
 enum class Verdict : uint8_t {
-    pass,          // no violation, no cycle, image bit-identical (exact) or within 1e-5 (float)
-    cyclic,        // cycles reported, all verified, and the oracle confirms no order exists
-    violations,    // order violations in a view that has a correct order
-    image,         // no violation, but the image differs from the oracle's beyond the bound
-    false_cycle,   // cycles reported where the oracle has a correct order, or unverified ones
-    missed_cycle,  // no cycle reported where the oracle has none
-    error,         // an exception or a crash
+    pass,         // no violation, no cycle, image bit-identical (exact) or within 1e-5 (float)
+    cyclic,       // cycles reported, all verified, and the oracle confirms no order exists
+    violations,   // order violations in a view that has a correct order
+    image,        // no violation, but the image differs from the oracle's beyond the bound
+    false_cycle,  // cycles reported where the oracle has a correct order, or unverified ones
+    missed_cycle, // no cycle reported where the oracle has none
+    error,        // an exception or a crash
 };
 const char* to_string(Verdict v);
 
 struct OrderCase {
     std::string sweep, group, name, param; // group: "scale", "offset", "sliver", ...
     int64_t cells = 0, pixels = 0, covered = 0;
-    bool oracle_cyclic = false;   // no order satisfies every pixel list (exact)
-    bool expect_cyclic = false;   // by construction (cyclic family views)
+    bool oracle_cyclic = false; // no order satisfies every pixel list (exact)
+    bool expect_cyclic = false; // by construction (cyclic family views)
     uint64_t oracle_uncertain = 0;
     double oracle_seconds = 0;
     VariantResult exact, floats;
     // Against the group's base case (scale 1, offset 0), exact variant; NaN / -1 when n/a.
     double base_image_diff = std::numeric_limits<double>::quiet_NaN();
-    int base_order_same = -1;     // 1: the exact order equals the base case's
+    int base_order_same = -1; // 1: the exact order equals the base case's
     Verdict verdict(bool exact_variant) const;
 };
 
@@ -84,7 +84,7 @@ struct OrderCase {
 // each against the 50-digit reference (largest relative error over r, g, b, a).
 struct IntegrationCase {
     std::string group, name, param;
-    double optical_depth = 0;      // of the whole segment (reference)
+    double optical_depth = 0; // of the whole segment (reference)
     double ours_rel_error = 0, naive_rel_error = 0;
     bool ours_finite = true, naive_finite = true;
     double ours_ns = 0, naive_ns = 0; // per call
@@ -105,7 +105,7 @@ Report run_all(const Options& opt);
 
 // A property the report must show, and whether it does.
 struct Check {
-    std::string name;   // "exact: no order violation", ...
+    std::string name;     // "exact: no order violation", ...
     bool required = true; // false: reported only (what floats get wrong)
     bool ok = false;
     std::string detail; // the measured value or the first offending case

@@ -18,14 +18,17 @@ View transformed(const View& v, double scale, const Vec3& offset) {
     return out;
 }
 
-double dyadic(double x, int k) { return std::ldexp(std::nearbyint(std::ldexp(x, k)), -k); }
+double dyadic(double x, int k) {
+    return std::ldexp(std::nearbyint(std::ldexp(x, k)), -k);
+}
 
 View dyadic_view(const Bounds3& box, Vec3 dir, int size, Projection p, double fovy_deg) {
     View v = framed_view(box, dir, size, size, p, fovy_deg);
     int e = 0;
     std::frexp(box.diagonal(), &e);
     const int k = 24 - e;
-    for (int a = 0; a < 3; ++a) v.eye[a] = dyadic(v.eye[a], k), v.target[a] = dyadic(v.target[a], k);
+    for (int a = 0; a < 3; ++a)
+        v.eye[a] = dyadic(v.eye[a], k), v.target[a] = dyadic(v.target[a], k);
     return v;
 }
 
@@ -40,4 +43,4 @@ void run_views(const MeshRig& rig, const TransferFunction& tf, const std::string
     }
 }
 
-}  // namespace vo::stability
+} // namespace vo::stability

@@ -37,6 +37,8 @@ void run_views(const MeshRig& rig, const TransferFunction& tf, const std::string
                std::vector<ExactArtifacts>* keep = nullptr);
 
 // A generic direction for framed views (no axis, no face plane of a grid).
-inline Vec3 generic_direction() { return {0.42, -0.57, 0.71}; }
+inline Vec3 generic_direction() {
+    return {0.42, -0.57, 0.71};
+}
 
-}  // namespace vo::stability
+} // namespace vo::stability

@@ -70,7 +70,8 @@ std::vector<NamedCaseView> axis_views(const Bounds3& box, int size, bool quick) 
     for (int axis = 0; axis < 3; ++axis)
         for (int sign : {-1, 1}) {
             if (quick && sign == 1 && axis != 2) continue;
-            out.push_back({"lattice-edges", "axis " + std::string(sign > 0 ? "+" : "-") + "xyz"[axis],
+            out.push_back({"lattice-edges",
+                           "axis " + std::string(sign > 0 ? "+" : "-") + "xyz"[axis],
                            families::lattice_view(box, axis, sign, pixel, 0.0, 1)});
         }
     out.push_back({"lattice-mid", "axis -z", families::lattice_view(box, 2, -1, pixel, 0.5, 1)});
@@ -85,10 +86,12 @@ std::vector<NamedCaseView> axis_views(const Bounds3& box, int size, bool quick) 
 std::vector<NamedCaseView> fov_views(const Bounds3& box, int size, bool quick) {
     const std::vector<double> framed = quick ? std::vector<double>{1e-3, 1, 90}
                                              : std::vector<double>{1e-3, 1e-2, 0.1, 1, 10, 30, 90};
-    const std::vector<double> inside = quick ? std::vector<double>{179} : std::vector<double>{90, 150, 179};
+    const std::vector<double> inside =
+        quick ? std::vector<double>{179} : std::vector<double>{90, 150, 179};
     std::vector<NamedCaseView> out;
     for (double f : framed)
-        out.push_back({"fov", real_text(f) + " deg", dyadic_view(box, generic_direction(), size, Projection::perspective, f)});
+        out.push_back({"fov", real_text(f) + " deg",
+                       dyadic_view(box, generic_direction(), size, Projection::perspective, f)});
     const Vec3 e = box.extent();
     Vec3 eye = box.lo + Vec3{0.37 * e.x, 0.41 * e.y, 0.53 * e.z};
     for (int a = 0; a < 3; ++a) eye[a] = dyadic(eye[a], 20);
@@ -107,11 +110,13 @@ void carved_views(const Options& opt, std::vector<OrderCase>& out) {
     const int size = opt.quick ? 32 : opt.image;
     std::vector<NamedCaseView> vs;
     for (std::size_t start : {std::size_t{0}, m.num_cells() / 2})
-        vs.push_back(named(families::eye_on_face_plane(m, start, size, size), "from cell " + std::to_string(start)));
+        vs.push_back(named(families::eye_on_face_plane(m, start, size, size),
+                           "from cell " + std::to_string(start)));
     vs.push_back(named(families::eye_on_edge(m, m.num_cells() / 3, size, size)));
     for (NamedCaseView& v : eye_on_vertex(m, size)) vs.push_back(v);
     vs.push_back(named(families::eye_in_cell(m, m.num_cells() / 2, size, size)));
-    vs.push_back(named(families::ray_through_vertex(m, static_cast<int32_t>(m.num_points() / 2), 1, size, size)));
+    vs.push_back(named(
+        families::ray_through_vertex(m, static_cast<int32_t>(m.num_points() / 2), 1, size, size)));
     const double pixel = families::nearest_power_of_two(max_abs(box.extent()) / size);
     vs.push_back(named(families::grazing_ortho_view(m, 0, pixel)));
     for (NamedCaseView& v : distant(box, size)) vs.push_back(v);
@@ -130,7 +135,8 @@ void cyclic_views(const Options& opt, std::vector<OrderCase>& out) {
     MeshRig rig(families::make_cyclic(cp));
     families::GroundTruth t = families::sticks_ring_truth(sp, rig.mesh().bounds(), true);
     std::vector<NamedCaseView> vs;
-    for (const families::NamedView& v : t.cyclic_views) vs.push_back({v.name, "cyclic", v.view, true});
+    for (const families::NamedView& v : t.cyclic_views)
+        vs.push_back({v.name, "cyclic", v.view, true});
     for (const families::NamedView& v : t.acyclic_views) {
         NamedCaseView nv{v.name, "acyclic", v.view, false};
         nv.view.width = nv.view.height = opt.quick ? 32 : opt.image;
@@ -140,7 +146,7 @@ void cyclic_views(const Options& opt, std::vector<OrderCase>& out) {
     run_views(rig, case_tf(rig.mesh()), kSweep, "ring", vs, opt, out);
 }
 
-}  // namespace
+} // namespace
 
 std::vector<OrderCase> view_sweep(const Options& opt) {
     std::vector<OrderCase> out;
@@ -149,4 +155,4 @@ std::vector<OrderCase> view_sweep(const Options& opt) {
     return out;
 }
 
-}  // namespace vo::stability
+} // namespace vo::stability

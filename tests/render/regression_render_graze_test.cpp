@@ -1,12 +1,11 @@
 // Regressions found by the stability sweeps (docs/stability.md): pixel rays that only graze a cell
 // (lying in one of its face planes) and perspective eyes on a cell's boundary. Literal meshes.
-#include <gtest/gtest.h>
-
-#include <cmath>
-
 #include "mesh/topology.h"
 #include "render/integrator.h"
 #include "render/renderer.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
 
 using namespace vo;
 
@@ -21,7 +20,9 @@ Mesh corner_tet() {
     return m;
 }
 
-TransferFunction ramp() { return TransferFunction({{0, 0, 0, 0, 0.5}, {1, 1, 1, 1, 4}}); }
+TransferFunction ramp() {
+    return TransferFunction({{0, 0, 0, 0, 0.5}, {1, 1, 1, 1, 4}});
+}
 
 } // namespace
 
