@@ -10,6 +10,7 @@ endif()
 add_library(visorder_cli OBJECT ${VISORDER_APP_SOURCES})
 target_include_directories(visorder_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visorder_cli PUBLIC visorder::visorder visorder_families)
+target_link_libraries(visorder_cli PUBLIC $<TARGET_NAME_IF_EXISTS:visorder_campaign>)
 target_compile_definitions(visorder_cli PRIVATE VISORDER_VERSION="${PROJECT_VERSION}")
 if(VISORDER_WITH_PNG)
   # For image output (render, oracle) once those commands exist.

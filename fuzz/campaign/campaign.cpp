@@ -1,0 +1,354 @@
+#include "campaign/campaign.h"
+
+#include <sys/resource.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <csignal>
+#include <exception>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+#include "campaign/case_gen.h"
+#include "campaign/files.h"
+#include "campaign/repro.h"
+#include "core/error.h"
+#include "core/timer.h"
+
+namespace vo::campaign {
+
+namespace {
+
+double cpu_seconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// --- Crash records: a fatal signal in a worker writes {"index":N,"crash":"SIG..."} for the
+// case that thread was running (synchronous signals arrive on the faulting thread), then dies
+// of the signal as it would have.
+thread_local int64_t t_current_case = -1;
+std::atomic<int> g_crash_fd{-1};
+constexpr int kCrashSignals[] = {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL};
+
+const char* signal_name(int sig) {
+    switch (sig) {
+    case SIGABRT: return "SIGABRT";
+    case SIGSEGV: return "SIGSEGV";
+    case SIGBUS: return "SIGBUS";
+    case SIGFPE: return "SIGFPE";
+    default: return "SIGILL";
+    }
+}
+
+void crash_handler(int sig) {
+    int fd = g_crash_fd.load();
+    int64_t idx = t_current_case;
+    if (fd >= 0 && idx >= 0) {
+        char buf[96], digits[24];
+        int nd = 0;
+        for (int64_t v = idx; nd == 0 || v > 0; v /= 10) digits[nd++] = static_cast<char>('0' + v % 10);
+        int n = 0;
+        for (const char* p = "{\"index\":"; *p;) buf[n++] = *p++;
+        while (nd > 0) buf[n++] = digits[--nd];
+        for (const char* p = ",\"crash\":\""; *p;) buf[n++] = *p++;
+        for (const char* p = signal_name(sig); *p;) buf[n++] = *p++;
+        buf[n++] = '"', buf[n++] = '}', buf[n++] = '\n';
+        ssize_t ignored = ::write(fd, buf, static_cast<std::size_t>(n));
+        (void)ignored;
+    }
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+}
+
+class CrashGuard {
+public:
+    explicit CrashGuard(int fd) {
+        g_crash_fd = fd;
+        for (std::size_t k = 0; k < std::size(kCrashSignals); ++k) old_[k] = std::signal(kCrashSignals[k], crash_handler);
+    }
+    ~CrashGuard() {
+        for (std::size_t k = 0; k < std::size(kCrashSignals); ++k) std::signal(kCrashSignals[k], old_[k]);
+        g_crash_fd = -1;
+    }
+    CrashGuard(const CrashGuard&) = delete;
+    CrashGuard& operator=(const CrashGuard&) = delete;
+
+private:
+    void (*old_[std::size(kCrashSignals)])(int);
+};
+
+// Case indices of the shard in increasing order, skipping recorded ones, up to the bound.
+class IndexQueue {
+public:
+    IndexQueue(const CampaignConfig& c, const std::set<int64_t>& done, int64_t limit)
+        : done_(done), limit_(limit), next_(c.shard), step_(c.shards) {}
+    bool take(int64_t& idx) {
+        std::lock_guard<std::mutex> lock(m_);
+        for (;; next_ += step_) {
+            if (limit_ >= 0 && next_ >= limit_) return false;
+            if (!done_.count(next_)) {
+                idx = next_;
+                next_ += step_;
+                return true;
+            }
+        }
+    }
+    int64_t planned(const CampaignConfig& c) const {
+        if (limit_ < 0) return -1;
+        int64_t n = 0;
+        for (int64_t k = c.shard; k < limit_; k += c.shards) n += done_.count(k) ? 0 : 1;
+        return n;
+    }
+
+private:
+    std::mutex m_;
+    const std::set<int64_t>& done_;
+    int64_t limit_, next_, step_;
+};
+
+struct RunTotals {
+    double wall = 0, cpu = 0;
+    unsigned workers = 0;
+};
+
+RunTotals read_runs(const std::string& path) {
+    RunTotals t;
+    if (!file_exists(path)) return t;
+    std::istringstream in(read_text(path));
+    std::string line;
+    while (std::getline(in, line)) {
+        try {
+            Json j = Json::parse(line, path);
+            const Json *w = j.find("wall"), *c = j.find("cpu"), *n = j.find("workers");
+            if (w && w->is_number()) t.wall += w->as_number();
+            if (c && c->is_number()) t.cpu += c->as_number();
+            if (n && n->is_number()) t.workers = std::max(t.workers, static_cast<unsigned>(n->as_number()));
+        } catch (const InputError&) {
+        }
+    }
+    return t;
+}
+
+ReproInfo repro_info(const CampaignConfig& c, const CaseRecord& r, const OrderSource* source) {
+    ReproInfo info;
+    info.index = r.index, info.campaign_seed = c.seed, info.family = r.family, info.params = r.params;
+    info.family_seed = r.family_seed, info.view_name = r.view_name;
+    info.sorter = c.order_cmd.empty() ? c.sorter : "", info.order_cmd = c.order_cmd;
+    info.verify_option = source ? source->verify_option() : "";
+    info.kind = r.kind, info.message = r.message, info.claim = r.claim, info.images = c.images;
+    return info;
+}
+
+std::string case_dir(const std::string& repro_dir, int64_t index) {
+    return repro_dir + "/case-" + std::to_string(index);
+}
+
+void prepare_dir(const CampaignConfig& config, const RunOptions& opt) {
+    if (opt.out_dir.empty()) throw UsageError("no output folder");
+    const std::string cj = opt.out_dir + "/campaign.json";
+    const bool exists = file_exists(cj);
+    if (exists && !opt.resume)
+        throw UsageError(opt.out_dir + " holds a campaign already: --resume to continue it, or another --out");
+    if (!exists && opt.resume) throw UsageError(opt.out_dir + " holds no campaign to resume (no campaign.json)");
+    if (exists) {
+        CampaignConfig stored = load_config(opt.out_dir);
+        if (!stored.same_cases(config) || stored.shard != config.shard)
+            throw UsageError(opt.out_dir + ": the options differ from the stored campaign.json");
+        return;
+    }
+    make_dirs(opt.out_dir);
+    JsonWriter w;
+    write_config(w, config);
+    write_text_atomic(cj, w.str() + "\n");
+}
+
+// Crash records found on resume get an unshrunk reproducer (the case regenerated).
+int64_t recover_crashes(const CampaignConfig& config, std::vector<CaseRecord>& records, const std::string& repro_dir,
+                        AppendLog& log) {
+    int64_t n = 0;
+    for (CaseRecord& r : records) {
+        if (r.kind != FailureKind::crash || !r.repro.empty()) continue;
+        ++n;
+        GeneratedCase g = generate_case(config, r.index);
+        std::string message = r.message;
+        r.family = g.spec.family, r.params = g.spec.params, r.family_seed = g.spec.family_seed;
+        r.cell_budget = g.spec.cell_budget, r.view_name = g.view_name, r.view = g.view;
+        r.cells = static_cast<int64_t>(g.mesh.num_cells()), r.message = message;
+        if (g.skip.empty()) {
+            ReproInfo info = repro_info(config, r, nullptr);
+            info.cells_before = info.cells = r.cells;
+            r.repro = case_dir(repro_dir, r.index), r.repro_cells = r.cells;
+            write_repro(r.repro, info, g.mesh, g.view, {});
+        }
+        log.append(record_line(r));
+    }
+    return n;
+}
+
+}  // namespace
+
+CampaignConfig load_config(const std::string& out_dir) {
+    const std::string path = out_dir + "/campaign.json";
+    return config_from_json(Json::parse(read_text(path, 1 << 20), path), path);
+}
+
+CaseRecord run_case(const CampaignConfig& config, int64_t index, OrderSource& source, const RunOptions& opt,
+                    const std::string& repro_dir) {
+    Stopwatch clock;
+    CaseRecord r;
+    r.index = index;
+    GeneratedCase g = generate_case(config, index);
+    r.family = g.spec.family, r.params = g.spec.params, r.family_seed = g.spec.family_seed;
+    r.cell_budget = g.spec.cell_budget, r.view_name = g.view_name, r.view = g.view;
+    r.times.generate = clock.lap();
+    if (!g.skip.empty()) {
+        r.outcome = Outcome::skip, r.message = g.skip, r.seconds = clock.seconds();
+        return r;
+    }
+    CheckOptions co{config.images, view_claim(g.truth, g.special)};
+    CaseCheck c = run_check(g.mesh, g.view, co, source);
+    fill_record(r, c);
+    if (c.failed()) {
+        ReproInfo info = repro_info(config, r, &source);
+        info.cells_before = info.cells = r.cells;
+        r.repro = case_dir(repro_dir, index);
+        if (opt.shrink) {
+            ShrinkTruth st{g.truth.kind == TruthKind::acyclic ? TruthKind::acyclic : TruthKind::unknown, co.claim};
+            ShrinkResult s = shrink_case(g.mesh, g.view, co, c, st, source, opt.shrink_options);
+            info.cells = static_cast<int64_t>(s.mesh.num_cells()), info.claim = s.claim;
+            info.message = s.check.message;
+            write_repro(r.repro, info, s.mesh, s.view, s.check.order);
+        } else {
+            write_repro(r.repro, info, g.mesh, g.view, c.order);
+        }
+        r.repro_cells = info.cells;
+        r.times.shrink = clock.lap();
+    }
+    r.seconds = r.times.generate + c.times.total() + r.times.shrink;
+    return r;
+}
+
+CampaignResult run_campaign(const CampaignConfig& config, const RunOptions& opt, const OrderSourceFactory& sources,
+                            const std::function<void(const CampaignProgress&)>& on_progress) {
+    config.validate();
+    if (opt.cases < 0 && opt.seconds < 0) throw UsageError("a campaign needs a number of cases or a time budget");
+    prepare_dir(config, opt);
+    const std::string repro_dir = opt.repro_dir.empty() ? opt.out_dir + "/repro" : opt.repro_dir;
+    const std::string results_path = opt.out_dir + "/results.jsonl";
+    ResultsFile previous = read_results(results_path);
+    AppendLog log(results_path);
+    CampaignResult result;
+    result.recovered_crashes = recover_crashes(config, previous.records, repro_dir, log);
+    std::set<int64_t> done;
+    for (const CaseRecord& r : previous.records) done.insert(r.index);
+    IndexQueue queue(config, done, opt.cases);
+
+    std::mutex m;
+    std::condition_variable cv;
+    std::vector<CaseRecord> fresh;
+    CampaignProgress progress;
+    progress.planned = queue.planned(config);
+    unsigned running = std::max(1u, opt.workers);
+    std::exception_ptr error;
+    std::atomic<bool> stop{false};
+    Stopwatch clock;
+    const double cpu0 = cpu_seconds();
+    auto worker = [&](unsigned w) {
+        try {
+            std::unique_ptr<OrderSource> source = sources(w);
+            int64_t idx = 0;
+            while (!stop && (opt.seconds < 0 || clock.seconds() < opt.seconds) && queue.take(idx)) {
+                log.append(start_line(idx));
+                t_current_case = idx;
+                CaseRecord r = run_case(config, idx, *source, opt, repro_dir);
+                t_current_case = -1;
+                log.append(record_line(r));
+                std::lock_guard<std::mutex> lock(m);
+                ++progress.done;
+                progress.failures += r.outcome == Outcome::fail, progress.cyclic += r.outcome == Outcome::cyclic;
+                progress.skipped += r.outcome == Outcome::skip;
+                fresh.push_back(std::move(r));
+            }
+        } catch (...) {
+            t_current_case = -1;
+            std::lock_guard<std::mutex> lock(m);
+            if (!error) error = std::current_exception();
+            stop = true;
+        }
+        std::lock_guard<std::mutex> lock(m);
+        --running;
+        cv.notify_all();
+    };
+    {
+        CrashGuard guard(log.fd());
+        std::vector<std::thread> pool;
+        const unsigned nw = running;
+        for (unsigned w = 0; w < nw; ++w) pool.emplace_back(worker, w);
+        std::unique_lock<std::mutex> lock(m);
+        while (running > 0) {
+            cv.wait_for(lock, std::chrono::duration<double>(opt.progress_interval));
+            progress.elapsed = clock.seconds();
+            if (on_progress) on_progress(progress);
+        }
+        lock.unlock();
+        for (std::thread& t : pool) t.join();
+    }
+    if (error) std::rethrow_exception(error);
+    JsonWriter rw(false);
+    rw.begin_object().field("wall", clock.seconds()).field("cpu", cpu_seconds() - cpu0);
+    rw.field("ran", progress.done).field("workers", std::max(1u, opt.workers)).end_object();
+    AppendLog(opt.out_dir + "/runs.jsonl").append(rw.str());
+
+    result.ran = progress.done;
+    std::map<int64_t, CaseRecord> all;
+    for (CaseRecord& r : previous.records) all[r.index] = std::move(r);
+    for (CaseRecord& r : fresh) all[r.index] = std::move(r);
+    for (auto& [k, r] : all) result.records.push_back(std::move(r));
+    result.summary = summarize(result.records);
+    RunTotals runs = read_runs(opt.out_dir + "/runs.jsonl");
+    result.summary.wall_seconds = runs.wall, result.summary.cpu_seconds = runs.cpu;
+    result.summary.workers = runs.workers;
+    JsonWriter sw;
+    write_summary_json(sw, result.summary, config);
+    write_text_atomic(opt.out_dir + "/summary.json", sw.str() + "\n");
+    write_text_atomic(opt.out_dir + "/summary.txt", summary_text(result.summary, config));
+    return result;
+}
+
+MergeResult merge_campaigns(const std::vector<std::string>& dirs) {
+    if (dirs.empty()) throw UsageError("nothing to merge");
+    MergeResult res;
+    std::map<int64_t, CaseRecord> all;
+    std::set<int> shards;
+    double wall = 0, cpu = 0;
+    unsigned workers = 0;
+    for (std::size_t k = 0; k < dirs.size(); ++k) {
+        CampaignConfig c = load_config(dirs[k]);
+        if (k == 0) res.config = c;
+        else if (!c.same_cases(res.config))
+            throw InputError(dirs[k] + "/campaign.json", "", "a different campaign than " + dirs[0]);
+        if (!shards.insert(c.shard).second) res.notes.push_back(dirs[k] + ": shard " + std::to_string(c.shard) + " again");
+        ResultsFile f = read_results(dirs[k] + "/results.jsonl");
+        if (f.bad_lines > 0) res.notes.push_back(dirs[k] + ": " + std::to_string(f.bad_lines) + " unreadable lines skipped");
+        for (CaseRecord& r : f.records)
+            if (!all.emplace(r.index, std::move(r)).second) ++res.duplicates;
+        RunTotals t = read_runs(dirs[k] + "/runs.jsonl");
+        wall = std::max(wall, t.wall), cpu += t.cpu, workers += t.workers;
+    }
+    for (int s = 0; s < res.config.shards; ++s)
+        if (!shards.count(s))
+            res.notes.push_back("shard " + std::to_string(s) + "/" + std::to_string(res.config.shards) + " missing");
+    res.config.shard = 0;
+    for (auto& [k, r] : all) res.records.push_back(std::move(r));
+    res.summary = summarize(res.records);
+    res.summary.wall_seconds = wall, res.summary.cpu_seconds = cpu, res.summary.workers = workers;
+    return res;
+}
+
+}  // namespace vo::campaign

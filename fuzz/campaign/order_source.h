@@ -1,0 +1,48 @@
+#pragma once
+// Where a campaign's orders come from: a sorter of lib/sort (`--sorter S`), a deliberately
+// broken one (mutants.h), or a user's program run per case (`--order-cmd`, implemented by the
+// command line). Each worker thread owns one source.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mesh/topology.h"
+#include "sort/sorter.h"
+#include "view/view.h"
+
+namespace vo::campaign {
+
+struct OrderOutcome {
+    std::vector<int32_t> order;  // back to front; empty with `error`
+    bool cyclic = false;         // the sorter reported visibility cycles
+    std::vector<Cycle> cycles;   // witness cycles with their evidence
+    int64_t broken = 0;          // relations ignored to complete the order
+    std::string error;           // non-empty: no order (the user's program failed)
+};
+
+class OrderSource {
+public:
+    virtual ~OrderSource() = default;
+    virtual std::string label() const = 0;
+    // Whether the source reports visibility cycles with evidence (then a cyclic view that it does
+    // not report is a failure, and every cycle it reports must re-check).
+    virtual bool reports_cycles() const = 0;
+    // The order of the cells of `topo` for `view` (cam is Camera(view)). May throw vo::Error.
+    virtual OrderOutcome order(const Topology& topo, const View& view, const Camera& cam) = 0;
+    // The replay command's order option: "--sorter sxmpvo" (empty when `visorder verify` cannot
+    // replay it, e.g. a mutant).
+    virtual std::string verify_option() const = 0;
+};
+
+// Makes the source of worker thread `worker` (0-based).
+using OrderSourceFactory = std::function<std::unique_ptr<OrderSource>(unsigned worker)>;
+
+// lib/sort's sorters (sort/sorter.h: sorter_names()) and the mutants (mutants.h).
+bool is_known_sorter(const std::string& name);
+std::vector<std::string> known_sorters();
+// A source sorting with `name` (one thread per case). UsageError for an unknown name.
+std::unique_ptr<OrderSource> make_sorter_source(const std::string& name);
+
+}  // namespace vo::campaign

@@ -1,0 +1,156 @@
+#include "campaign/run_case.h"
+
+#include <algorithm>
+#include <new>
+
+#include "core/error.h"
+#include "core/timer.h"
+#include "oracle/oracle.h"
+#include "oracle/oracle_image.h"
+#include "oracle/verify.h"
+#include "render/renderer.h"
+
+namespace vo::campaign {
+
+namespace {
+
+const char* const kOutcomes[] = {"pass", "cyclic", "fail", "skip"};
+const char* const kKinds[kFailureKinds] = {"none",           "violations", "cycle_missed", "cycle_unverified",
+                                           "false_cycle",    "truth_mismatch", "invalid_mesh", "image",  "sorter_error",
+                                           "error",          "crash"};
+
+// A transfer function over the mesh's scalar range with about 2 optical depths across the
+// mesh's diagonal, so that image differences from order show.
+TransferFunction case_tf(const Mesh& m) {
+    double lo = 0, hi = 1;
+    if (!m.point_scalars.empty()) {
+        auto [a, b] = std::minmax_element(m.point_scalars.begin(), m.point_scalars.end());
+        lo = *a, hi = *b > *a ? *b : *a + 1;
+    }
+    double d = m.bounds().diagonal();
+    double tau = d > 0 ? 2.0 / d : 1.0;
+    return TransferFunction({{lo, 0.1, 0.3, 1.0, 0.5 * tau},
+                             {0.5 * (lo + hi), 0.2, 1.0, 0.3, 2.0 * tau},
+                             {hi, 1.0, 0.2, 0.1, 1.0 * tau}},
+                            "campaign tf");
+}
+
+std::string violation_text(const OrderCheck& c) {
+    std::string s = std::to_string(c.violating_pixels) + " violating pixels";
+    if (!c.first.empty()) {
+        const OrderViolation& v = c.first.front();
+        s += ", first (" + std::to_string(v.i) + ", " + std::to_string(v.j) + "): cell " + std::to_string(v.near_cell) +
+             " is nearer than cell " + std::to_string(v.far_cell) + " but composited before it";
+    }
+    return s;
+}
+
+void fail(CaseCheck& r, FailureKind k, std::string message) {
+    r.outcome = Outcome::fail, r.kind = k, r.message = std::move(message);
+}
+
+// The verdict (docs/fuzz-campaigns.md, "What a case checks"), first match wins.
+void classify(CaseCheck& r, const OrderCheck& oc, bool reports_cycles, bool all_convex) {
+    const bool R = r.reported_cyclic, O = r.oracle_cyclic, X = !oc.ok();
+    if (r.overlapping_pairs > 0)
+        return fail(r, FailureKind::invalid_mesh, std::to_string(r.overlapping_pairs) +
+                                                      " pairs of segments overlap: cells of the mesh overlap");    if (R && r.cycles_verified < r.cycles)
+        return fail(r, FailureKind::cycle_unverified,
+                    std::to_string(r.cycles - r.cycles_verified) + " of " + std::to_string(r.cycles) +
+                        " reported cycles do not re-check exactly");
+    if (R && r.claim == TruthKind::acyclic)
+        return fail(r, FailureKind::false_cycle, "a cycle reported on a view the ground truth says is acyclic");
+    if (O && r.claim == TruthKind::acyclic)
+        return fail(r, FailureKind::truth_mismatch, "the oracle's lists admit no order, the ground truth says acyclic");
+    if (!O && r.claim == TruthKind::cyclic)
+        return fail(r, FailureKind::truth_mismatch, "an order consistent with the oracle's lists exists, the ground truth says cyclic");
+    if (reports_cycles && !R && (O || r.claim == TruthKind::cyclic))
+        return fail(r, FailureKind::cycle_missed, "no order is correct for this view, and no cycle was reported (" +
+                                                      violation_text(oc) + ")");
+    if (!R && !O && X) return fail(r, FailureKind::violations, violation_text(oc));
+    if (r.images && !X && all_convex && r.image_differing > 0)
+        return fail(r, FailureKind::image, std::to_string(r.image_differing) +
+                                               " pixels differ from the oracle's image with a correct order");
+    if (R || O) {
+        r.outcome = Outcome::cyclic;
+        r.message = R ? std::to_string(r.cycles) + " cycles reported and re-checked" : "no order is correct for this view";
+        return;
+    }
+    r.outcome = Outcome::pass;
+}
+
+void run_steps(const Mesh& mesh, const View& view, const CheckOptions& opt, OrderSource& source, CaseCheck& r) {
+    Stopwatch clock;
+    Camera cam(view, "case view");
+    Topology topo(mesh);
+    r.times.topology = clock.lap();
+    OrderOutcome oo = source.order(topo, view, cam);
+    r.times.sort = clock.lap();
+    if (!oo.error.empty()) return fail(r, FailureKind::sorter_error, oo.error);
+    const std::size_t n = topo.num_cells();
+    r.reported_cyclic = source.reports_cycles() && oo.cyclic;
+    r.cycles = static_cast<int>(oo.cycles.size()), r.broken = oo.broken;
+    for (const Cycle& c : oo.cycles) r.cycles_verified += c.verified ? 1 : 0;
+    Oracle oracle(mesh, topo);
+    r.times.oracle_build = clock.lap();
+    PixelLists lists = oracle.trace(cam, 1);
+    r.rays = lists.stats.rays, r.overlapping_pairs = lists.stats.overlapping_pairs;
+    r.times.trace = clock.lap();
+    check_permutation(oo.order, n);
+    OrderCheck oc = check_order(lists, oo.order, n, 3);
+    r.covered_pixels = oc.covered_pixels, r.violating_pixels = oc.violating_pixels;
+    if (!oc.first.empty()) r.first_i = oc.first.front().i, r.first_j = oc.first.front().j;
+    r.oracle_cyclic = n > 0 && order_from_lists(lists, n).empty();
+    r.times.check = clock.lap();
+    if (opt.images) {
+        TransferFunction tf = case_tf(mesh);
+        Renderer renderer(topo);
+        Image rendered = renderer.render(cam, tf, &oo.order, RenderOptions{});
+        ImageError e = compare_images(rendered, oracle_image(lists, cam, tf));
+        r.image_max_abs = e.max_abs, r.image_differing = e.differing;
+        r.times.render = clock.lap();
+    }
+    classify(r, oc, source.reports_cycles(), oracle.nonconvex_cells() == 0);
+    r.order = std::move(oo.order);
+}
+
+}  // namespace
+
+const char* to_string(Outcome o) { return kOutcomes[static_cast<int>(o)]; }
+
+Outcome parse_outcome(const std::string& s) {
+    for (int k = 0; k < 4; ++k)
+        if (s == kOutcomes[k]) return static_cast<Outcome>(k);
+    throw UsageError("unknown outcome '" + s + "'");
+}
+
+const char* to_string(FailureKind k) { return kKinds[static_cast<int>(k)]; }
+
+FailureKind parse_failure_kind(const std::string& s) {
+    for (int k = 0; k < kFailureKinds; ++k)
+        if (s == kKinds[k]) return static_cast<FailureKind>(k);
+    throw UsageError("unknown failure kind '" + s + "'");
+}
+
+CaseTimes& CaseTimes::operator+=(const CaseTimes& o) {
+    generate += o.generate, topology += o.topology, sort += o.sort, oracle_build += o.oracle_build;
+    trace += o.trace, check += o.check, render += o.render, shrink += o.shrink;
+    return *this;
+}
+
+CaseCheck run_check(const Mesh& mesh, const View& view, const CheckOptions& opt, OrderSource& source) {
+    CaseCheck r;
+    r.cells = static_cast<int64_t>(mesh.num_cells());
+    r.claim = opt.claim;
+    r.images = opt.images;
+    try {
+        run_steps(mesh, view, opt, source, r);
+    } catch (const Error& e) {
+        fail(r, FailureKind::error, e.what());
+    } catch (const std::bad_alloc&) {
+        fail(r, FailureKind::error, "out of memory");
+    }
+    return r;
+}
+
+}  // namespace vo::campaign

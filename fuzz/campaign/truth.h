@@ -1,0 +1,46 @@
+#pragma once
+// What the campaign knows about a generated mesh without an oracle: the families' ground truth
+// (acyclic by construction, or a visibility cycle visible from named views) and the views with
+// exactly stated properties the family offers. The registry's ground-truth accessors are the
+// source; this adapter turns them into the campaign's form, so that a family that states its
+// truth is checked without any change here.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "view/view.h"
+
+namespace vo::campaign {
+
+enum class TruthKind : uint8_t { unknown, acyclic, cyclic };
+const char* to_string(TruthKind k);
+// "unknown", "acyclic", "cyclic"; UsageError otherwise.
+TruthKind parse_truth_kind(const std::string& s);
+
+struct SpecialView {
+    std::string name;       // "cyclic-0", "eye-on-face-plane", ...
+    std::string guarantee;  // what holds exactly
+    View view;
+    // cyclic: no image-space correct order exists from this view; acyclic: no visibility cycle
+    // is visible from it; unknown: only the stated guarantee.
+    TruthKind claim = TruthKind::unknown;
+};
+
+struct CaseTruth {
+    TruthKind kind = TruthKind::unknown;
+    std::string reason;
+    std::vector<SpecialView> views;  // cyclic views first, then the other special views
+};
+
+// What the truth claims for one view: the special view's own claim, else acyclic for an
+// acyclic mesh, else unknown (`special` < 0: a view the campaign made).
+TruthKind view_claim(const CaseTruth& t, int special);
+
+// The ground truth of a mesh of `family` just generated from `params` and `seed`, with special
+// views at (about) width x height when the family sizes them itself.
+CaseTruth family_truth(const std::string& family, const std::map<std::string, std::string>& params,
+                       uint64_t seed, const Mesh& mesh, int width, int height);
+
+}  // namespace vo::campaign
