@@ -73,7 +73,8 @@ std::string record_line(const CaseRecord& r) {
     for (const auto& [k, v] : r.params) w.field(k, v);
     w.end_object().field("family_seed", std::to_string(r.family_seed)).field("cell_budget", r.cell_budget);
     w.field("view_name", r.view_name).key("view");
-    write_view(w, r.view);
+    if (r.view_name.empty()) w.null();  // no case (skipped): no view
+    else write_view(w, r.view);
     w.field("outcome", to_string(r.outcome)).field("kind", to_string(r.kind)).field("message", r.message);
     w.field("cells", r.cells).field("covered_pixels", r.covered_pixels).field("violating_pixels", r.violating_pixels);
     w.field("reported_cyclic", r.reported_cyclic).field("oracle_cyclic", r.oracle_cyclic);
@@ -110,7 +111,7 @@ CaseRecord record_from_json(const Json& j, const std::string& src) {
     r.view_name = str(j, "view_name", src);
     const Json* view = j.find("view");
     if (!view) throw InputError(src, "view", "missing");
-    r.view = view_from_json(*view, src);
+    if (!view->is_null()) r.view = view_from_json(*view, src);
     r.outcome = enum_of(str(j, "outcome", src), src, "outcome", parse_outcome);
     r.kind = enum_of(str(j, "kind", src), src, "kind", parse_failure_kind);
     r.claim = enum_of(str(j, "claim", src), src, "claim", parse_truth_kind);
