@@ -1,0 +1,122 @@
+// Regressions found by `visorder fuzz` campaigns (seed 1, docs/fuzz-campaigns.md "Findings"),
+// with the shrunk reproducers as literal data. These fail until the bugs are fixed in lib/ or
+// fuzz/families (the campaign's owner does not fix them): each test states the expected,
+// correct behaviour.
+#ifdef VISORDER_WITH_CAMPAIGN
+#include <gtest/gtest.h>
+
+#include "families/registry.h"
+#include "mesh/topology.h"
+#include "oracle/oracle.h"
+#include "oracle/oracle_image.h"
+#include "oracle/verify.h"
+#include "render/renderer.h"
+#include "sort/sorter.h"
+
+using namespace vo;
+
+namespace {
+
+TransferFunction tf() {
+    return TransferFunction({{0, 0.1, 0.3, 1.0, 2.0}, {0.5, 0.2, 1.0, 0.3, 4.0}, {1, 1.0, 0.2, 0.1, 3.0}}, "test");
+}
+
+// The renderer's image in an image-space correct order against the oracle's.
+ImageError render_against_oracle(const Mesh& m, const View& v, PixelLists* lists_out = nullptr) {
+    Topology topo(m);
+    Camera cam(v);
+    Oracle oracle(m, topo);
+    PixelLists lists = oracle.trace(cam, 1);
+    std::vector<int32_t> order = order_from_lists(lists, m.num_cells());
+    EXPECT_EQ(order.size(), m.num_cells());
+    Image rendered = Renderer(topo).render(cam, tf(), &order, RenderOptions{});
+    ImageError e = compare_images(rendered, oracle_image(lists, cam, tf()));
+    if (lists_out) *lists_out = std::move(lists);
+    return e;
+}
+
+}  // namespace
+
+// Campaign case 117 (spheres, exact lattice view): the pixel ray of (12, 22) runs along -z in
+// the plane y = -1/4 of the tetrahedron's face {0, 1, 2}: it only grazes the cell (SPEC §2: no
+// coverage), and the oracle lists nothing there. The renderer's top-left perturbation (ray moved
+// right, then down, into the cell) scans the pixel for a front and a back face and composites a
+// segment along the face where the reference is empty (max channel difference 0.87 here).
+TEST(FuzzRegression, RayInAFacePlaneDoesNotCoverTheCell) {
+    Mesh m;
+    m.points = {
+        {0x1.5p+1, -0x1p-2, -0x1.8p-2},
+        {0x1.5p+1, -0x1p-2, -0x1.6p+0},
+        {0x1.778ep+1, -0x1p-2, -0x1.5378p+0},
+        {0x1.73a335c078p+1, -0x1.894c0c5p-2, -0x1.5378p+0},
+    };
+    m.point_scalars = {0x1.1685c33fef35ap-2, 0x1.fb8ba88b61c6dp-1, 0x1.eac2934b389fcp-1, 0x1.f7d03167217fdp-1};
+    m.scalar_name = "scalar";
+    m.add_cell(CellType::tetra, {1, 2, 3, 0});
+    View v;
+    v.width = 32, v.height = 32;
+    v.eye = {0x1.2p+2, 0x1.8p+1, 0x0p+0}, v.target = {0x1.2p+2, 0x1.8p+1, -0x1p+6};
+    v.up = {0x0p+0, 0x1p+0, 0x0p+0};
+    v.projection = Projection::orthographic, v.ortho_height = 0x1p+4;
+    Ray r = Camera(v).pixel_ray(12, 22);
+    ASSERT_EQ(r.origin.y, -0.25);  // exactly in the face's plane
+    PixelLists lists;
+    ImageError e = render_against_oracle(m, v, &lists);
+    EXPECT_TRUE(lists.pixel(12, 22).empty());
+    EXPECT_EQ(e.differing, 0) << "first differing pixel (" << e.first_i << ", " << e.first_j << "), max " << e.max_abs;
+}
+
+// Campaign case 32 (spheres, eye inside a cell): the eye lies inside a hexahedron, whose pixel
+// segment starts at the eye; the scalar there comes from the entry behind the eye. The oracle
+// takes the triangle the line actually crosses; the renderer takes the entering plane of largest
+// t, and the two triangles of a split quad share a plane, so it may extrapolate the scalar from
+// the wrong triangle: the colour differs (max 0.035 here; up to 0.17 in other cases). With a
+// scalar linear in position the two images agree bit for bit, and every such case the campaign
+// found has a hexahedron, wedge or pyramid around the eye (none with tetrahedra).
+TEST(FuzzRegression, EyeInsideAHexahedronMatchesTheOracle) {
+    Mesh m;
+    m.points = {
+        {0x1.089b1d992fp+4, 0x1.f76cbd8ddp+0, 0x1.0b8cp-1}, {0x1.ddf54p+3, 0x1.af2015d52p+0, 0x1.0b8cp-1},
+        {0x1.061525058fp+4, 0x1.1274fbffdp+0, 0x1.c5c6p+0}, {0x1.ec7d4p+3, 0x1.cb8c80524p-1, 0x1.c5c6p+0},
+        {0x1.09ed56b7d2p+4, 0x1.37a7a4eebp+1, 0x1.5aa8p-1}, {0x1.d6598p+3, 0x1.0c46737fep+1, 0x1.5aa8p-1},
+        {0x1.06e62c6d12p+4, 0x1.5c8c61996p+0, 0x1.16aap+1}, {0x1.e7c98p+3, 0x1.26ede697cp+0, 0x1.16aap+1},
+    };
+    m.point_scalars = {0x1.4901a0fec29b8p-1, 0x1.80a5c8cebd13cp-2, 0x1.9f928fc358509p-2, 0x1.a38658abbcd32p-1,
+                       0x1.b6e88fe150328p-2, 0x1.c3626351da9e6p-2, 0x1.35f01bb645956p-1, 0x1.ba0dceba34d68p-1};
+    m.scalar_name = "scalar";
+    m.add_cell(CellType::hexahedron, {0, 1, 3, 2, 4, 5, 7, 6});
+    View v;
+    v.width = 1, v.height = 1;
+    v.eye = {0x1p+4, 0x1.999999999999ap+0, 0x1.4cccccccccccdp+0};
+    v.target = {0x1.8p+3, 0x1.b333333333333p+0, -0x1.bp+4};
+    v.up = {0x0p+0, 0x0p+0, 0x1p+0};
+    v.fovy_deg = 0x1p+6;
+    PixelLists lists;
+    ImageError e = render_against_oracle(m, v, &lists);
+    ASSERT_EQ(lists.pixel(0, 0).size(), 1u);
+    EXPECT_EQ(lists.pixel(0, 0)[0].t_in, 0.0);  // the segment starts at the eye
+    EXPECT_EQ(e.differing, 0) << "max " << e.max_abs;
+}
+
+// Campaign case 106: slabs touching (gap-width 0) with jitter and a rotation. The jitter moves the
+// points of the two slab ends in their plane independently, and the rotation rounds them off it
+// independently, so the two touching end faces are no longer coplanar and cells of neighbouring
+// slabs overlap in thin slivers (the oracle finds overlapping segments), against the families'
+// contract (registry.h: no two cells overlap). Shrunk: two tetrahedra, one pixel.
+TEST(FuzzRegression, TouchingJitteredRotatedSlabsDoNotOverlap) {
+    Mesh m = families::generate("slabs",
+                                {{"gap-width", "0"}, {"gaps", "1"}, {"jitter", "0.07644"}, {"nx", "2"}, {"ny", "3"},
+                                 {"nz", "5"}, {"rx", "-296.6"}, {"ry", "165.1"}, {"rz", "-116.8"}},
+                                833744);
+    View v;
+    v.width = 1, v.height = 1;
+    v.eye = {8.7, -7.7, 7.2}, v.target = {0.56, -0.43, -0.98}, v.up = {0, 0, 1};
+    v.projection = Projection::orthographic, v.ortho_height = 0.097;
+    Topology topo(m);
+    Oracle oracle(m, topo);
+    PixelLists lists = oracle.trace(Camera(v), 1);
+    EXPECT_GE(lists.pixel(0, 0).size(), 2u);  // the ray crosses both slabs
+    EXPECT_EQ(lists.stats.overlapping_pairs, 0u);
+}
+
+#endif
