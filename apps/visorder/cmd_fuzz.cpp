@@ -170,6 +170,8 @@ int run_campaign_mode(const Args& a, Io& io) {
         for (const char* o : kCampaignOptions)
             if (a.has(o)) throw UsageError(std::string("fuzz: --resume takes the campaign's options from ") + ro.out_dir +
                                            "/campaign.json; drop --" + o);
+        if (!campaign::file_exists(ro.out_dir + "/campaign.json"))
+            throw UsageError("fuzz: " + ro.out_dir + " holds no campaign to resume (no campaign.json)");
         c = campaign::load_config(ro.out_dir);
     } else {
         c = config_from_args(a);
