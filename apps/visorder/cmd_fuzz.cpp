@@ -83,8 +83,8 @@ examples:
 )HELP";
 
 // Options that define the cases; --resume takes them from campaign.json instead.
-const char* const kCampaignOptions[] = {"seed",  "families",  "sizes",  "min-cells", "max-cells",
-                                        "views", "sorter",    "order-cmd", "images", "shard"};
+const char* const kCampaignOptions[] = {"seed",  "families", "sizes",     "min-cells", "max-cells",
+                                        "views", "sorter",   "order-cmd", "images",    "shard"};
 
 campaign::CampaignConfig config_from_args(const Args& a) {
     campaign::CampaignConfig c;
@@ -94,7 +94,8 @@ campaign::CampaignConfig config_from_args(const Args& a) {
     c.min_cells = a.integer("min-cells", c.min_cells, 1, 100000000);
     c.max_cells = a.integer("max-cells", c.max_cells, 1, 100000000);
     if (auto s = a.value("views"))
-        for (const std::string& k : campaign::split_list(*s, "fuzz: --views")) c.view_kinds.push_back(campaign::parse_view_kind(k));
+        for (const std::string& k : campaign::split_list(*s, "fuzz: --views"))
+            c.view_kinds.push_back(campaign::parse_view_kind(k));
     c.sorter = a.value("sorter").value_or("sxmpvo");
     c.order_cmd = a.value("order-cmd").value_or("");
     if (!c.order_cmd.empty()) check_order_cmd(c.order_cmd);
@@ -108,8 +109,10 @@ campaign::CampaignConfig config_from_args(const Args& a) {
     return c;
 }
 
-campaign::OrderSourceFactory source_factory(const campaign::CampaignConfig& c, const std::string& work, double timeout) {
-    if (c.order_cmd.empty()) return [name = c.sorter](unsigned) { return campaign::make_sorter_source(name); };
+campaign::OrderSourceFactory source_factory(const campaign::CampaignConfig& c,
+                                            const std::string& work, double timeout) {
+    if (c.order_cmd.empty())
+        return [name = c.sorter](unsigned) { return campaign::make_sorter_source(name); };
     return [cmd = c.order_cmd, work, timeout](unsigned w) {
         return make_order_cmd_source(cmd, work + "/worker-" + std::to_string(w), timeout);
     };
@@ -120,8 +123,8 @@ std::string progress_line(const campaign::CampaignProgress& p) {
     std::string planned;
     if (p.planned >= 0) planned.append("/").append(std::to_string(p.planned));
     std::snprintf(buf, sizeof buf, "fuzz: %lld%s cases, %.1f/s, %lld failures, %lld cyclic, %.0f s",
-                  static_cast<long long>(p.done), planned.c_str(), p.rate(), static_cast<long long>(p.failures),
-                  static_cast<long long>(p.cyclic), p.elapsed);
+                  static_cast<long long>(p.done), planned.c_str(), p.rate(),
+                  static_cast<long long>(p.failures), static_cast<long long>(p.cyclic), p.elapsed);
     return buf;
 }
 
@@ -134,7 +137,8 @@ void write_junit_report(const std::string& path, const std::vector<campaign::Cas
         c.seconds = r.seconds;
         c.failed = r.outcome == campaign::Outcome::fail;
         c.skipped = r.outcome == campaign::Outcome::skip;
-        if (c.failed || c.skipped) c.message = c.failed ? std::string(to_string(r.kind)) + ": " + r.message : r.message;
+        if (c.failed || c.skipped)
+            c.message = c.failed ? std::string(to_string(r.kind)) + ": " + r.message : r.message;
         if (c.failed && !r.repro.empty())
             c.details = "reproducer (" + std::to_string(r.repro_cells) + " cells): " + r.repro +
                         "\n  visorder fuzz --replay " + r.repro + "\n";
@@ -155,8 +159,9 @@ void report(Io& io, const Args& a, const campaign::Summary& s, const campaign::C
     int listed = 0;
     for (const campaign::CaseRecord& r : records) {
         if (r.outcome != campaign::Outcome::fail || listed++ >= 20) continue;
-        io.out << "  FAIL case " << r.index << " (" << r.family << ", " << r.view_name << "): " << to_string(r.kind)
-               << ": " << r.message << (r.repro.empty() ? "" : "\n       reproducer: " + r.repro) << "\n";
+        io.out << "  FAIL case " << r.index << " (" << r.family << ", " << r.view_name
+               << "): " << to_string(r.kind) << ": " << r.message
+               << (r.repro.empty() ? "" : "\n       reproducer: " + r.repro) << "\n";
     }
 }
 
@@ -168,10 +173,12 @@ int run_campaign_mode(const Args& a, Io& io) {
     campaign::CampaignConfig c;
     if (ro.resume) {
         for (const char* o : kCampaignOptions)
-            if (a.has(o)) throw UsageError(std::string("fuzz: --resume takes the campaign's options from ") + ro.out_dir +
-                                           "/campaign.json; drop --" + o);
+            if (a.has(o))
+                throw UsageError(std::string("fuzz: --resume takes the campaign's options from ") +
+                                 ro.out_dir + "/campaign.json; drop --" + o);
         if (!campaign::file_exists(ro.out_dir + "/campaign.json"))
-            throw UsageError("fuzz: " + ro.out_dir + " holds no campaign to resume (no campaign.json)");
+            throw UsageError("fuzz: " + ro.out_dir +
+                             " holds no campaign to resume (no campaign.json)");
         c = campaign::load_config(ro.out_dir);
     } else {
         c = config_from_args(a);
@@ -190,7 +197,8 @@ int run_campaign_mode(const Args& a, Io& io) {
         [&](const campaign::CampaignProgress& p) { progress.update(progress_line(p)); });
     progress.finish();
     if (r.recovered_crashes > 0)
-        io.err << "visorder: fuzz: " << r.recovered_crashes << " cases crashed the previous run (recorded as crash)\n";
+        io.err << "visorder: fuzz: " << r.recovered_crashes
+               << " cases crashed the previous run (recorded as crash)\n";
     report(io, a, r.summary, c, r.records);
     if (auto j = a.value("junit")) write_junit_report(*j, r.records);
     return r.summary.fail > 0 ? 1 : 0;
@@ -200,7 +208,9 @@ int run_merge_mode(const Args& a, Io& io) {
     if (a.positionals().empty()) throw UsageError("fuzz: --merge needs campaign folders");
     campaign::MergeResult m = campaign::merge_campaigns(a.positionals());
     for (const std::string& n : m.notes) io.err << "visorder: fuzz: merge: " << n << "\n";
-    if (m.duplicates > 0) io.err << "visorder: fuzz: merge: " << m.duplicates << " cases recorded twice (first kept)\n";
+    if (m.duplicates > 0)
+        io.err << "visorder: fuzz: merge: " << m.duplicates
+               << " cases recorded twice (first kept)\n";
     report(io, a, m.summary, m.config, m.records);
     if (auto j = a.value("junit")) write_junit_report(*j, m.records);
     return m.summary.fail > 0 ? 1 : 0;
@@ -210,17 +220,22 @@ int run_replay_mode(const Args& a, Io& io) {
     const std::string dir = *a.value("replay");
     campaign::Repro rp = campaign::read_repro(dir);
     std::unique_ptr<campaign::OrderSource> source =
-        rp.info.order_cmd.empty() ? campaign::make_sorter_source(rp.info.sorter)
-                                  : make_order_cmd_source(rp.info.order_cmd, dir + "/replay-work", 60);
-    campaign::CaseCheck c = campaign::run_check(rp.mesh, rp.view, {rp.info.images, rp.info.claim}, *source);
+        rp.info.order_cmd.empty()
+            ? campaign::make_sorter_source(rp.info.sorter)
+            : make_order_cmd_source(rp.info.order_cmd, dir + "/replay-work", 60);
+    campaign::CaseCheck c =
+        campaign::run_check(rp.mesh, rp.view, {rp.info.images, rp.info.claim}, *source);
     if (a.flag("json")) {
         JsonWriter w;
         w.begin_object().field("reproducer", dir).field("expected", to_string(rp.info.kind));
-        w.field("outcome", to_string(c.outcome)).field("kind", to_string(c.kind)).field("message", c.message);
+        w.field("outcome", to_string(c.outcome))
+            .field("kind", to_string(c.kind))
+            .field("message", c.message);
         w.field("same_failure", c.kind == rp.info.kind).field("cells", c.cells).end_object();
         emit_json(io, w);
     } else {
-        io.out << "replay " << dir << " (" << source->label() << ", " << c.cells << " cells): " << to_string(c.outcome);
+        io.out << "replay " << dir << " (" << source->label() << ", " << c.cells
+               << " cells): " << to_string(c.outcome);
         if (c.failed()) io.out << ", " << to_string(c.kind) << ": " << c.message;
         io.out << "\n  recorded: " << to_string(rp.info.kind) << ": " << rp.info.message << "\n";
     }
@@ -228,13 +243,30 @@ int run_replay_mode(const Args& a, Io& io) {
 }
 
 int run_fuzz(const std::vector<std::string>& argv, Io& io) {
-    Args a("fuzz", argv,
-           {{"out", true},       {"cases", true},     {"seconds", true},        {"seed", true},
-            {"families", true},  {"sizes", true},     {"min-cells", true},      {"max-cells", true},
-            {"views", true},     {"sorter", true},    {"order-cmd", true},      {"order-cmd-timeout", true},
-            {"images", false},   {"threads", true},   {"shard", true},          {"resume", false},
-            {"repro-dir", true}, {"no-shrink", false}, {"shrink-seconds", true}, {"junit", true},
-            {"json", false},     {"progress", false}, {"merge", false},         {"replay", true}});
+    Args a("fuzz", argv, {{"out", true},
+                          {"cases", true},
+                          {"seconds", true},
+                          {"seed", true},
+                          {"families", true},
+                          {"sizes", true},
+                          {"min-cells", true},
+                          {"max-cells", true},
+                          {"views", true},
+                          {"sorter", true},
+                          {"order-cmd", true},
+                          {"order-cmd-timeout", true},
+                          {"images", false},
+                          {"threads", true},
+                          {"shard", true},
+                          {"resume", false},
+                          {"repro-dir", true},
+                          {"no-shrink", false},
+                          {"shrink-seconds", true},
+                          {"junit", true},
+                          {"json", false},
+                          {"progress", false},
+                          {"merge", false},
+                          {"replay", true}});
     a.exclusive("sorter", "order-cmd");
     a.exclusive("merge", "replay");
     if (a.flag("merge")) return run_merge_mode(a, io);
@@ -243,7 +275,8 @@ int run_fuzz(const std::vector<std::string>& argv, Io& io) {
     return run_campaign_mode(a, io);
 }
 
-const CommandRegistrar kFuzz({"fuzz", "a fuzz campaign: cases verified against the oracle, failures shrunk",
+const CommandRegistrar kFuzz({"fuzz",
+                              "a fuzz campaign: cases verified against the oracle, failures shrunk",
                               kHelp, 90, run_fuzz});
 
 } // namespace

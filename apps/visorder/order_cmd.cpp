@@ -7,15 +7,14 @@
 #include "mesh/io/mesh_io.h"
 #include "order_file.h"
 
+#include <chrono>
+#include <cstdio>
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
-#include <cstdio>
 #include <thread>
+#include <unistd.h>
 
 extern char** environ;
 
@@ -58,7 +57,7 @@ ExitInfo run_shell(const std::string& cmd, const std::string& log, double timeou
         if (w == pid) return info;
         if (w < 0 && errno != EINTR) throw ResourceError("fuzz: --order-cmd: waitpid failed");
         if (timeout > 0 && clock.seconds() > timeout) {
-            kill(-pid, SIGKILL);  // the group we created: the shell and what it started
+            kill(-pid, SIGKILL); // the group we created: the shell and what it started
             waitpid(pid, &info.status, 0);
             info.timed_out = true;
             return info;
@@ -90,7 +89,8 @@ class OrderCmdSource : public campaign::OrderSource {
     std::string verify_option() const override { return "--order order.txt"; }
 
     campaign::OrderOutcome order(const Topology& topo, const View& view, const Camera&) override {
-        const std::string mesh = dir_ + "/mesh.vtk", vj = dir_ + "/view.json", out = dir_ + "/order.txt";
+        const std::string mesh = dir_ + "/mesh.vtk", vj = dir_ + "/view.json",
+                          out = dir_ + "/order.txt";
         const std::string log = dir_ + "/cmd.log";
         write_vtk(topo.mesh(), mesh);
         campaign::write_text_atomic(vj, view_to_json(view) + "\n");
@@ -98,9 +98,12 @@ class OrderCmdSource : public campaign::OrderSource {
         ExitInfo e = run_shell(expand_order_cmd(cmd_, mesh, vj, out), log, timeout_);
         campaign::OrderOutcome o;
         std::string said = first_line(log);
-        if (e.timed_out) o.error = "timed out after " + std::to_string(timeout_) + " s";
-        else if (WIFSIGNALED(e.status)) o.error = "killed by signal " + std::to_string(WTERMSIG(e.status));
-        else if (WEXITSTATUS(e.status) != 0) o.error = "exit status " + std::to_string(WEXITSTATUS(e.status));
+        if (e.timed_out)
+            o.error = "timed out after " + std::to_string(timeout_) + " s";
+        else if (WIFSIGNALED(e.status))
+            o.error = "killed by signal " + std::to_string(WTERMSIG(e.status));
+        else if (WEXITSTATUS(e.status) != 0)
+            o.error = "exit status " + std::to_string(WEXITSTATUS(e.status));
         if (!o.error.empty()) {
             o.error += said.empty() ? "" : ": " + said;
             return o;
@@ -122,17 +125,19 @@ class OrderCmdSource : public campaign::OrderSource {
 
 void check_order_cmd(const std::string& cmd) {
     if (cmd.find("{order}") == std::string::npos)
-        throw UsageError("fuzz: --order-cmd: the command must name {order}, the file it writes the order to "
-                         "(also {mesh} and {view}: the files it reads)");
+        throw UsageError(
+            "fuzz: --order-cmd: the command must name {order}, the file it writes the order to "
+            "(also {mesh} and {view}: the files it reads)");
 }
 
-std::string expand_order_cmd(const std::string& cmd, const std::string& mesh, const std::string& view,
-                             const std::string& order) {
+std::string expand_order_cmd(const std::string& cmd, const std::string& mesh,
+                             const std::string& view, const std::string& order) {
     std::string out;
     for (std::size_t k = 0; k < cmd.size();) {
         bool done = false;
         for (const auto& [key, value] : {std::pair<const char*, const std::string&>{"{mesh}", mesh},
-                                         {"{view}", view}, {"{order}", order}}) {
+                                         {"{view}", view},
+                                         {"{order}", order}}) {
             std::size_t n = std::char_traits<char>::length(key);
             if (cmd.compare(k, n, key) == 0) {
                 out += shell_quote(value), k += n, done = true;
@@ -144,8 +149,8 @@ std::string expand_order_cmd(const std::string& cmd, const std::string& mesh, co
     return out;
 }
 
-std::unique_ptr<campaign::OrderSource> make_order_cmd_source(const std::string& cmd, const std::string& work_dir,
-                                                             double timeout_seconds) {
+std::unique_ptr<campaign::OrderSource>
+make_order_cmd_source(const std::string& cmd, const std::string& work_dir, double timeout_seconds) {
     check_order_cmd(cmd);
     return std::make_unique<OrderCmdSource>(cmd, work_dir, timeout_seconds);
 }

@@ -17,13 +17,13 @@ namespace vo::cli {
 void check_order_cmd(const std::string& cmd);
 
 // CMD with {mesh}, {view} and {order} replaced by the single-quoted paths.
-std::string expand_order_cmd(const std::string& cmd, const std::string& mesh, const std::string& view,
-                             const std::string& order);
+std::string expand_order_cmd(const std::string& cmd, const std::string& mesh,
+                             const std::string& view, const std::string& order);
 
 // A source running CMD in `work_dir` (created). A non-zero exit status, a signal, the timeout, a
 // missing or malformed order file are reported as OrderOutcome::error (FailureKind sorter_error).
-std::unique_ptr<campaign::OrderSource> make_order_cmd_source(const std::string& cmd, const std::string& work_dir,
-                                                             double timeout_seconds);
+std::unique_ptr<campaign::OrderSource>
+make_order_cmd_source(const std::string& cmd, const std::string& work_dir, double timeout_seconds);
 
 } // namespace vo::cli
 #endif

@@ -1,6 +1,10 @@
 #include "campaign/campaign.h"
 
-#include <sys/resource.h>
+#include "campaign/case_gen.h"
+#include "campaign/files.h"
+#include "campaign/repro.h"
+#include "core/error.h"
+#include "core/timer.h"
 
 #include <atomic>
 #include <condition_variable>
@@ -9,14 +13,9 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <sys/resource.h>
 #include <thread>
 #include <unistd.h>
-
-#include "campaign/case_gen.h"
-#include "campaign/files.h"
-#include "campaign/repro.h"
-#include "core/error.h"
-#include "core/timer.h"
 
 namespace vo::campaign {
 
@@ -38,11 +37,16 @@ constexpr int kCrashSignals[] = {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL};
 
 const char* signal_name(int sig) {
     switch (sig) {
-    case SIGABRT: return "SIGABRT";
-    case SIGSEGV: return "SIGSEGV";
-    case SIGBUS: return "SIGBUS";
-    case SIGFPE: return "SIGFPE";
-    default: return "SIGILL";
+    case SIGABRT:
+        return "SIGABRT";
+    case SIGSEGV:
+        return "SIGSEGV";
+    case SIGBUS:
+        return "SIGBUS";
+    case SIGFPE:
+        return "SIGFPE";
+    default:
+        return "SIGILL";
     }
 }
 
@@ -52,7 +56,8 @@ void crash_handler(int sig) {
     if (fd >= 0 && idx >= 0) {
         char buf[96], digits[24];
         int nd = 0;
-        for (int64_t v = idx; nd == 0 || v > 0; v /= 10) digits[nd++] = static_cast<char>('0' + v % 10);
+        for (int64_t v = idx; nd == 0 || v > 0; v /= 10)
+            digits[nd++] = static_cast<char>('0' + v % 10);
         int n = 0;
         for (const char* p = "{\"index\":"; *p;) buf[n++] = *p++;
         while (nd > 0) buf[n++] = digits[--nd];
@@ -67,25 +72,27 @@ void crash_handler(int sig) {
 }
 
 class CrashGuard {
-public:
+  public:
     explicit CrashGuard(int fd) {
         g_crash_fd = fd;
-        for (std::size_t k = 0; k < std::size(kCrashSignals); ++k) old_[k] = std::signal(kCrashSignals[k], crash_handler);
+        for (std::size_t k = 0; k < std::size(kCrashSignals); ++k)
+            old_[k] = std::signal(kCrashSignals[k], crash_handler);
     }
     ~CrashGuard() {
-        for (std::size_t k = 0; k < std::size(kCrashSignals); ++k) std::signal(kCrashSignals[k], old_[k]);
+        for (std::size_t k = 0; k < std::size(kCrashSignals); ++k)
+            std::signal(kCrashSignals[k], old_[k]);
         g_crash_fd = -1;
     }
     CrashGuard(const CrashGuard&) = delete;
     CrashGuard& operator=(const CrashGuard&) = delete;
 
-private:
+  private:
     void (*old_[std::size(kCrashSignals)])(int);
 };
 
 // Case indices of the shard in increasing order, skipping recorded ones, up to the bound.
 class IndexQueue {
-public:
+  public:
     IndexQueue(const CampaignConfig& c, const std::set<int64_t>& done, int64_t limit)
         : done_(done), limit_(limit), next_(c.shard), step_(c.shards) {}
     bool take(int64_t& idx) {
@@ -106,7 +113,7 @@ public:
         return n;
     }
 
-private:
+  private:
     std::mutex m_;
     const std::set<int64_t>& done_;
     int64_t limit_, next_, step_;
@@ -128,7 +135,8 @@ RunTotals read_runs(const std::string& path) {
             const Json *w = j.find("wall"), *c = j.find("cpu"), *n = j.find("workers");
             if (w && w->is_number()) t.wall += w->as_number();
             if (c && c->is_number()) t.cpu += c->as_number();
-            if (n && n->is_number()) t.workers = std::max(t.workers, static_cast<unsigned>(n->as_number()));
+            if (n && n->is_number())
+                t.workers = std::max(t.workers, static_cast<unsigned>(n->as_number()));
         } catch (const InputError&) {
         }
     }
@@ -137,7 +145,8 @@ RunTotals read_runs(const std::string& path) {
 
 ReproInfo repro_info(const CampaignConfig& c, const CaseRecord& r, const OrderSource* source) {
     ReproInfo info;
-    info.index = r.index, info.campaign_seed = c.seed, info.family = r.family, info.params = r.params;
+    info.index = r.index, info.campaign_seed = c.seed, info.family = r.family,
+    info.params = r.params;
     info.family_seed = r.family_seed, info.view_name = r.view_name;
     info.sorter = c.order_cmd.empty() ? c.sorter : "", info.order_cmd = c.order_cmd;
     info.verify_option = source ? source->verify_option() : "";
@@ -154,8 +163,10 @@ void prepare_dir(const CampaignConfig& config, const RunOptions& opt) {
     const std::string cj = opt.out_dir + "/campaign.json";
     const bool exists = file_exists(cj);
     if (exists && !opt.resume)
-        throw UsageError(opt.out_dir + " holds a campaign already: --resume to continue it, or another --out");
-    if (!exists && opt.resume) throw UsageError(opt.out_dir + " holds no campaign to resume (no campaign.json)");
+        throw UsageError(opt.out_dir +
+                         " holds a campaign already: --resume to continue it, or another --out");
+    if (!exists && opt.resume)
+        throw UsageError(opt.out_dir + " holds no campaign to resume (no campaign.json)");
     if (exists) {
         CampaignConfig stored = load_config(opt.out_dir);
         if (!stored.same_cases(config) || stored.shard != config.shard)
@@ -169,8 +180,8 @@ void prepare_dir(const CampaignConfig& config, const RunOptions& opt) {
 }
 
 // Crash records found on resume get an unshrunk reproducer (the case regenerated).
-int64_t recover_crashes(const CampaignConfig& config, std::vector<CaseRecord>& records, const std::string& repro_dir,
-                        AppendLog& log) {
+int64_t recover_crashes(const CampaignConfig& config, std::vector<CaseRecord>& records,
+                        const std::string& repro_dir, AppendLog& log) {
     int64_t n = 0;
     for (CaseRecord& r : records) {
         if (r.kind != FailureKind::crash || !r.repro.empty()) continue;
@@ -191,15 +202,15 @@ int64_t recover_crashes(const CampaignConfig& config, std::vector<CaseRecord>& r
     return n;
 }
 
-}  // namespace
+} // namespace
 
 CampaignConfig load_config(const std::string& out_dir) {
     const std::string path = out_dir + "/campaign.json";
     return config_from_json(Json::parse(read_text(path, 1 << 20), path), path);
 }
 
-CaseRecord run_case(const CampaignConfig& config, int64_t index, OrderSource& source, const RunOptions& opt,
-                    const std::string& repro_dir) {
+CaseRecord run_case(const CampaignConfig& config, int64_t index, OrderSource& source,
+                    const RunOptions& opt, const std::string& repro_dir) {
     Stopwatch clock;
     CaseRecord r;
     r.index = index;
@@ -219,7 +230,9 @@ CaseRecord run_case(const CampaignConfig& config, int64_t index, OrderSource& so
         info.cells_before = info.cells = r.cells;
         r.repro = case_dir(repro_dir, index);
         if (opt.shrink) {
-            ShrinkTruth st{g.truth.kind == TruthKind::acyclic ? TruthKind::acyclic : TruthKind::unknown, co.claim};
+            ShrinkTruth st{g.truth.kind == TruthKind::acyclic ? TruthKind::acyclic
+                                                              : TruthKind::unknown,
+                           co.claim};
             ShrinkResult s = shrink_case(g.mesh, g.view, co, c, st, source, opt.shrink_options);
             info.cells = static_cast<int64_t>(s.mesh.num_cells()), info.claim = s.claim;
             info.message = s.check.message;
@@ -234,10 +247,12 @@ CaseRecord run_case(const CampaignConfig& config, int64_t index, OrderSource& so
     return r;
 }
 
-CampaignResult run_campaign(const CampaignConfig& config, const RunOptions& opt, const OrderSourceFactory& sources,
+CampaignResult run_campaign(const CampaignConfig& config, const RunOptions& opt,
+                            const OrderSourceFactory& sources,
                             const std::function<void(const CampaignProgress&)>& on_progress) {
     config.validate();
-    if (opt.cases < 0 && opt.seconds < 0) throw UsageError("a campaign needs a number of cases or a time budget");
+    if (opt.cases < 0 && opt.seconds < 0)
+        throw UsageError("a campaign needs a number of cases or a time budget");
     prepare_dir(config, opt);
     const std::string repro_dir = opt.repro_dir.empty() ? opt.out_dir + "/repro" : opt.repro_dir;
     const std::string results_path = opt.out_dir + "/results.jsonl";
@@ -271,7 +286,8 @@ CampaignResult run_campaign(const CampaignConfig& config, const RunOptions& opt,
                 log.append(record_line(r));
                 std::lock_guard<std::mutex> lock(m);
                 ++progress.done;
-                progress.failures += r.outcome == Outcome::fail, progress.cyclic += r.outcome == Outcome::cyclic;
+                progress.failures += r.outcome == Outcome::fail,
+                    progress.cyclic += r.outcome == Outcome::cyclic;
                 progress.skipped += r.outcome == Outcome::skip;
                 fresh.push_back(std::move(r));
             }
@@ -330,12 +346,17 @@ MergeResult merge_campaigns(const std::vector<std::string>& dirs) {
     unsigned workers = 0;
     for (std::size_t k = 0; k < dirs.size(); ++k) {
         CampaignConfig c = load_config(dirs[k]);
-        if (k == 0) res.config = c;
+        if (k == 0)
+            res.config = c;
         else if (!c.same_cases(res.config))
-            throw InputError(dirs[k] + "/campaign.json", "", "a different campaign than " + dirs[0]);
-        if (!shards.insert(c.shard).second) res.notes.push_back(dirs[k] + ": shard " + std::to_string(c.shard) + " again");
+            throw InputError(dirs[k] + "/campaign.json", "",
+                             "a different campaign than " + dirs[0]);
+        if (!shards.insert(c.shard).second)
+            res.notes.push_back(dirs[k] + ": shard " + std::to_string(c.shard) + " again");
         ResultsFile f = read_results(dirs[k] + "/results.jsonl");
-        if (f.bad_lines > 0) res.notes.push_back(dirs[k] + ": " + std::to_string(f.bad_lines) + " unreadable lines skipped");
+        if (f.bad_lines > 0)
+            res.notes.push_back(dirs[k] + ": " + std::to_string(f.bad_lines) +
+                                " unreadable lines skipped");
         for (CaseRecord& r : f.records)
             if (!all.emplace(r.index, std::move(r)).second) ++res.duplicates;
         RunTotals t = read_runs(dirs[k] + "/runs.jsonl");
@@ -343,7 +364,8 @@ MergeResult merge_campaigns(const std::vector<std::string>& dirs) {
     }
     for (int s = 0; s < res.config.shards; ++s)
         if (!shards.count(s))
-            res.notes.push_back("shard " + std::to_string(s) + "/" + std::to_string(res.config.shards) + " missing");
+            res.notes.push_back("shard " + std::to_string(s) + "/" +
+                                std::to_string(res.config.shards) + " missing");
     res.config.shard = 0;
     for (auto& [k, r] : all) res.records.push_back(std::move(r));
     res.summary = summarize(res.records);
@@ -351,4 +373,4 @@ MergeResult merge_campaigns(const std::vector<std::string>& dirs) {
     return res;
 }
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

@@ -4,48 +4,49 @@
 // recorded), run them (case_gen.h, run_case.h), shrink failures to reproducers (shrink.h,
 // repro.h), and append every result to OUT/results.jsonl as it finishes; the summary is written
 // at the end (OUT/summary.json, OUT/summary.txt). Output layout: docs/fuzz-campaigns.md.
-#include <cstdint>
-#include <functional>
-#include <string>
-#include <vector>
-
 #include "campaign/config.h"
 #include "campaign/order_source.h"
 #include "campaign/results.h"
 #include "campaign/shrink.h"
 
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
 namespace vo::campaign {
 
 struct RunOptions {
-    std::string out_dir;      // required
-    std::string repro_dir;    // "" : OUT/repro
-    int64_t cases = -1;       // run the indices [0, cases) of the shard (-1: no bound, needs seconds)
-    double seconds = -1;      // take no new case after this many seconds (-1: no bound)
+    std::string out_dir;   // required
+    std::string repro_dir; // "" : OUT/repro
+    int64_t cases = -1;    // run the indices [0, cases) of the shard (-1: no bound, needs seconds)
+    double seconds = -1;   // take no new case after this many seconds (-1: no bound)
     unsigned workers = 2;
-    bool resume = false;      // continue the campaign in out_dir (skip recorded indices)
+    bool resume = false; // continue the campaign in out_dir (skip recorded indices)
     bool shrink = true;
     ShrinkOptions shrink_options;
-    double progress_interval = 0.5;  // seconds between on_progress calls
+    double progress_interval = 0.5; // seconds between on_progress calls
 };
 
 struct CampaignProgress {
     int64_t done = 0, failures = 0, cyclic = 0, skipped = 0;
-    int64_t planned = -1;  // cases this run will take (-1 when bounded by time only)
+    int64_t planned = -1; // cases this run will take (-1 when bounded by time only)
     double elapsed = 0;
     double rate() const { return elapsed > 0 ? static_cast<double>(done) / elapsed : 0; }
 };
 
 struct CampaignResult {
-    Summary summary;                  // over every record of the campaign (earlier runs too)
-    std::vector<CaseRecord> records;  // every record, by index
-    int64_t ran = 0;                  // cases this run finished
-    int64_t recovered_crashes = 0;    // crash records found on resume
+    Summary summary;                 // over every record of the campaign (earlier runs too)
+    std::vector<CaseRecord> records; // every record, by index
+    int64_t ran = 0;                 // cases this run finished
+    int64_t recovered_crashes = 0;   // crash records found on resume
 };
 
 // Writes OUT/campaign.json on a fresh start. UsageError when OUT already holds a campaign and
 // resume is false, when resume is true and it holds none, or when `config` differs from the
 // stored one in anything but nothing (resume: pass the stored config, see load_config).
-CampaignResult run_campaign(const CampaignConfig& config, const RunOptions& opt, const OrderSourceFactory& sources,
+CampaignResult run_campaign(const CampaignConfig& config, const RunOptions& opt,
+                            const OrderSourceFactory& sources,
                             const std::function<void(const CampaignProgress&)>& on_progress = {});
 
 // The config stored in a campaign folder (InputError when missing or malformed).
@@ -53,18 +54,18 @@ CampaignConfig load_config(const std::string& out_dir);
 
 // Runs case `index` of `config` with `source` (and shrinks it and writes its reproducer under
 // repro_dir when it fails and opt.shrink). What each worker does per case.
-CaseRecord run_case(const CampaignConfig& config, int64_t index, OrderSource& source, const RunOptions& opt,
-                    const std::string& repro_dir);
+CaseRecord run_case(const CampaignConfig& config, int64_t index, OrderSource& source,
+                    const RunOptions& opt, const std::string& repro_dir);
 
 // Merges the results of campaign folders (shards of one campaign): same cases (config
 // same_cases), records deduplicated by index; wall time the longest run, CPU time summed.
 struct MergeResult {
-    CampaignConfig config;  // the first folder's, shard 0/1
+    CampaignConfig config; // the first folder's, shard 0/1
     Summary summary;
     std::vector<CaseRecord> records;
-    int64_t duplicates = 0;  // indices recorded by more than one folder
+    int64_t duplicates = 0; // indices recorded by more than one folder
     std::vector<std::string> notes;
 };
 MergeResult merge_campaigns(const std::vector<std::string>& dirs);
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

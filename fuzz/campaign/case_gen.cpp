@@ -1,12 +1,12 @@
 #include "campaign/case_gen.h"
 
+#include "core/error.h"
+#include "families/registry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-
-#include "core/error.h"
-#include "families/registry.h"
 
 namespace vo::campaign {
 
@@ -49,10 +49,14 @@ std::string round_text(double v) {
 
 std::string perturbed_real(const ParamSpec& p, Rng& rng) {
     double def = std::strtod(p.default_text.c_str(), nullptr), v;
-    if (rng.coin(0.1) && !p.min_exclusive) v = p.min;                   // an end of the range
-    else if (rng.coin(0.05)) v = rng.uniform(p.min, p.max);            // anywhere (big offsets)
-    else if (def != 0) v = def * (0.25 + 3.75 * rng.uniform01());        // around the default
-    else v = rng.uniform(std::fmax(p.min, -360.0), std::fmin(p.max, 360.0));
+    if (rng.coin(0.1) && !p.min_exclusive)
+        v = p.min; // an end of the range
+    else if (rng.coin(0.05))
+        v = rng.uniform(p.min, p.max); // anywhere (big offsets)
+    else if (def != 0)
+        v = def * (0.25 + 3.75 * rng.uniform01()); // around the default
+    else
+        v = rng.uniform(std::fmax(p.min, -360.0), std::fmin(p.max, 360.0));
     v = std::fmin(std::fmax(v, p.min), p.max);
     std::string text = round_text(v);
     double back = std::strtod(text.c_str(), nullptr);
@@ -63,26 +67,31 @@ std::string perturbed_real(const ParamSpec& p, Rng& rng) {
 std::string sample_param(const ParamSpec& p, Rng& rng, bool perturb) {
     if (!perturb || !rng.coin(0.4)) return p.default_text;
     switch (p.type) {
-    case ParamType::choice: return p.choices[rng.below(p.choices.size())];
+    case ParamType::choice:
+        return p.choices[rng.below(p.choices.size())];
     case ParamType::integer: {
         auto def = static_cast<int64_t>(std::strtod(p.default_text.c_str(), nullptr));
         auto lo = static_cast<int64_t>(p.min) + (p.min_exclusive ? 1 : 0);
         int64_t hi = std::min(static_cast<int64_t>(p.max), std::max(2 * def, lo + 4));
         return std::to_string(rng.range(lo, hi));
     }
-    case ParamType::real: return perturbed_real(p, rng);
+    case ParamType::real:
+        return perturbed_real(p, rng);
     }
     return p.default_text;
 }
 
 // Halves (towards its minimum) the integer parameter farthest above its minimum, among those
 // not frozen; returns its name ("" when every one is at its minimum or frozen).
-std::string halve_largest(const std::vector<ParamSpec>& specs, std::map<std::string, std::string>& params,
+std::string halve_largest(const std::vector<ParamSpec>& specs,
+                          std::map<std::string, std::string>& params,
                           const std::vector<std::string>& frozen) {
     const ParamSpec* best = nullptr;
     int64_t best_excess = 0, best_lo = 0;
     for (const ParamSpec& p : specs) {
-        if (p.type != ParamType::integer || std::find(frozen.begin(), frozen.end(), p.name) != frozen.end()) continue;
+        if (p.type != ParamType::integer ||
+            std::find(frozen.begin(), frozen.end(), p.name) != frozen.end())
+            continue;
         auto v = static_cast<int64_t>(std::strtod(params[p.name].c_str(), nullptr));
         auto lo = static_cast<int64_t>(p.min) + (p.min_exclusive ? 1 : 0);
         if (v - lo > best_excess) best = &p, best_excess = v - lo, best_lo = lo;
@@ -108,7 +117,7 @@ bool try_generate(const families::FamilyInfo& f, std::map<std::string, std::stri
             return true;
         } catch (const ResourceError&) {
         } catch (const Error&) {
-            if (last.empty()) return false;  // the drawn parameters themselves are invalid
+            if (last.empty()) return false; // the drawn parameters themselves are invalid
             params = before, frozen.push_back(last);
         }
         before = params;
@@ -118,7 +127,7 @@ bool try_generate(const families::FamilyInfo& f, std::map<std::string, std::stri
     return false;
 }
 
-}  // namespace
+} // namespace
 
 Vec3 random_direction(Rng& rng) {
     for (;;) {
@@ -139,7 +148,9 @@ GeneratedCase generate_case(const CampaignConfig& config, int64_t index) {
     s.family = fams[fr.below(fams.size())];
     s.family_seed = fr.below(1000000);
     double u = fr.uniform01();
-    s.cell_budget = config.min_cells + static_cast<int64_t>(u * u * static_cast<double>(config.max_cells - config.min_cells));
+    s.cell_budget =
+        config.min_cells +
+        static_cast<int64_t>(u * u * static_cast<double>(config.max_cells - config.min_cells));
     const families::FamilyInfo* f = families::find_family(s.family);
     VO_CHECK(f != nullptr);
     Rng pr = case_rng(config, index, kParamStream);
@@ -149,7 +160,7 @@ GeneratedCase generate_case(const CampaignConfig& config, int64_t index) {
     for (int64_t budget = s.cell_budget; !made; budget = std::min(2 * budget, config.max_cells)) {
         for (int attempt = 0; attempt < 8 && !made; ++attempt) {
             s.params.clear();
-            const bool vary = (perturb || attempt > 0) && attempt < 6;  // the last tries: defaults
+            const bool vary = (perturb || attempt > 0) && attempt < 6; // the last tries: defaults
             for (const ParamSpec& p : f->params) s.params[p.name] = sample_param(p, pr, vary);
             made = try_generate(*f, s.params, s.family_seed, budget, g.mesh);
         }
@@ -157,7 +168,8 @@ GeneratedCase generate_case(const CampaignConfig& config, int64_t index) {
         if (budget == config.max_cells) break;
     }
     if (!made) {
-        g.skip = "no parameters of " + s.family + " fit " + std::to_string(config.max_cells) + " cells";
+        g.skip =
+            "no parameters of " + s.family + " fit " + std::to_string(config.max_cells) + " cells";
         return g;
     }
     g.truth = family_truth(s.family, s.params, s.family_seed, g.mesh, s.view.width, s.view.height);
@@ -167,7 +179,9 @@ GeneratedCase generate_case(const CampaignConfig& config, int64_t index) {
 
 namespace {
 
-Vec3 up_for(const Vec3& dir) { return std::fabs(dir.z) > 0.999 ? Vec3{0, 1, 0} : Vec3{0, 0, 1}; }
+Vec3 up_for(const Vec3& dir) {
+    return std::fabs(dir.z) > 0.999 ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
+}
 
 View eye_view(const Vec3& eye, const ViewRecipe& r, const Bounds3& box) {
     View v;
@@ -188,7 +202,7 @@ Vec3 cell_centre(const Mesh& m, std::size_t c) {
     return sum / static_cast<double>(ids.size());
 }
 
-}  // namespace
+} // namespace
 
 View resolve_view(const ViewRecipe& r, const Mesh& mesh, const CaseTruth& truth, int& special,
                   std::string& name) {
@@ -206,14 +220,17 @@ View resolve_view(const ViewRecipe& r, const Mesh& mesh, const CaseTruth& truth,
         [[fallthrough]];
     case ViewKind::perspective:
         return framed_view(box, r.dir, r.width, r.height, Projection::perspective, r.fovy_deg);
-    case ViewKind::orthographic: return framed_view(box, r.dir, r.width, r.height, Projection::orthographic);
+    case ViewKind::orthographic:
+        return framed_view(box, r.dir, r.width, r.height, Projection::orthographic);
     case ViewKind::inside:
-        return eye_view(cell_centre(mesh, static_cast<std::size_t>(r.pick % mesh.num_cells())), r, box);
+        return eye_view(cell_centre(mesh, static_cast<std::size_t>(r.pick % mesh.num_cells())), r,
+                        box);
     case ViewKind::box_point: {
         Vec3 e = box.extent();
         return eye_view(box.lo + Vec3{r.unit.x * e.x, r.unit.y * e.y, r.unit.z * e.z}, r, box);
     }
-    case ViewKind::lattice: return lattice_view(box, r.axis, r.sign, std::min(r.width, r.height), r.phase);
+    case ViewKind::lattice:
+        return lattice_view(box, r.axis, r.sign, std::min(r.width, r.height), r.phase);
     }
     return framed_view(box, r.dir, r.width, r.height, Projection::perspective);
 }
@@ -228,7 +245,7 @@ View lattice_view(const Bounds3& box, int axis, int sign, int side, double phase
     const int margin = w >= 8 ? 2 : 0;
     int e = 0;
     std::frexp(span / (w - margin), &e);
-    const double p = std::ldexp(1.0, e);  // a power of two >= span / (w - margin)
+    const double p = std::ldexp(1.0, e); // a power of two >= span / (w - margin)
     // Centres lie at eye + (2i + 1 - w) p / 2: odd multiples of p / 2 for even w, so an eye at
     // a multiple of p plus p / 2 puts them on multiples of p (phase 0).
     const bool on_lattice = phase == 0.0;
@@ -243,10 +260,10 @@ View lattice_view(const Bounds3& box, int axis, int sign, int side, double phase
     int de = 0;
     std::frexp(4 * std::fmax(box.diagonal(), p), &de);
     v.target = v.eye;
-    v.target[axis] += sign * std::ldexp(1.0, de);  // f = sign e_axis exactly
+    v.target[axis] += sign * std::ldexp(1.0, de); // f = sign e_axis exactly
     v.up = Vec3{};
-    v.up[c] = 1;  // r = -sign e_b and u = e_c exactly
+    v.up[c] = 1; // r = -sign e_b and u = e_c exactly
     return v;
 }
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

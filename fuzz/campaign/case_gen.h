@@ -4,16 +4,16 @@
 // family seed, and a view (config.h: ViewKind) with an image size from the configured set.
 // Deterministic: the same config and index give bit-identical meshes and views on every run
 // (the portable families::Rng, no libm in the draws).
-#include <cstdint>
-#include <map>
-#include <string>
-
 #include "campaign/config.h"
 #include "campaign/truth.h"
 #include "core/vec.h"
 #include "families/rng.h"
 #include "mesh/mesh.h"
 #include "view/view.h"
+
+#include <cstdint>
+#include <map>
+#include <string>
 
 namespace vo::campaign {
 
@@ -24,15 +24,15 @@ struct ViewRecipe {
     Vec3 dir{0, 0, 1};        // unit: the view direction (the eye lies at -dir from the target)
     Vec3 unit{0.5, 0.5, 0.5}; // box_point: the eye's position in the box, in [0, 1]^3
     double fovy_deg = 30;
-    uint64_t pick = 0;        // inside: the cell; special: the view
-    int axis = 2, sign = -1;  // lattice: along sign * e_axis
-    double phase = 0;         // lattice: 0 rays through lattice points, 0.5 midway
+    uint64_t pick = 0;       // inside: the cell; special: the view
+    int axis = 2, sign = -1; // lattice: along sign * e_axis
+    double phase = 0;        // lattice: 0 rays through lattice points, 0.5 midway
 };
 
 struct CaseSpec {
     int64_t index = 0;
     std::string family;
-    std::map<std::string, std::string> params;  // as for `visorder gen`
+    std::map<std::string, std::string> params; // as for `visorder gen`
     uint64_t family_seed = 0;
     int64_t cell_budget = 0;
     ViewRecipe view;
@@ -43,9 +43,9 @@ struct GeneratedCase {
     Mesh mesh;
     CaseTruth truth;
     View view;
-    std::string view_name;  // the view kind, or "special:NAME"
-    int special = -1;       // index into truth.views when the view is a special one
-    std::string skip;       // non-empty: no case (no parameters fit the budget), why
+    std::string view_name; // the view kind, or "special:NAME"
+    int special = -1;      // index into truth.views when the view is a special one
+    std::string skip;      // non-empty: no case (no parameters fit the budget), why
 };
 
 // Generates case `index` of `config`. Never throws for family errors (UsageError for a parameter
@@ -66,4 +66,4 @@ View lattice_view(const Bounds3& box, int axis, int sign, int side, double phase
 // A random unit vector (rejection in the cube: +, *, sqrt only).
 Vec3 random_direction(families::Rng& rng);
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

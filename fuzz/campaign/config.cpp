@@ -1,10 +1,10 @@
 #include "campaign/config.h"
 
-#include <charconv>
-
 #include "campaign/order_source.h"
 #include "core/error.h"
 #include "families/registry.h"
+
+#include <charconv>
 
 namespace vo::campaign {
 
@@ -19,9 +19,11 @@ std::string joined(const std::vector<std::string>& v) {
     return s;
 }
 
-}  // namespace
+} // namespace
 
-const char* to_string(ViewKind k) { return kViewKindNames[static_cast<int>(k)]; }
+const char* to_string(ViewKind k) {
+    return kViewKindNames[static_cast<int>(k)];
+}
 
 ViewKind parse_view_kind(const std::string& s) {
     for (int k = 0; k < kViewKinds; ++k)
@@ -47,23 +49,28 @@ std::vector<ViewKind> CampaignConfig::view_kind_list() const {
 void CampaignConfig::validate() const {
     for (const std::string& f : families)
         if (!families::find_family(f))
-            throw UsageError("unknown family '" + f + "' (families: " + joined(families::family_names()) + ")");
+            throw UsageError("unknown family '" + f +
+                             "' (families: " + joined(families::family_names()) + ")");
     if (sizes.empty()) throw UsageError("no image sizes");
     for (int s : sizes)
-        if (s < 1 || s > 4096) throw UsageError("image size " + std::to_string(s) + " outside [1, 4096]");
+        if (s < 1 || s > 4096)
+            throw UsageError("image size " + std::to_string(s) + " outside [1, 4096]");
     if (min_cells < 1 || max_cells < min_cells)
-        throw UsageError("cell budget [" + std::to_string(min_cells) + ", " + std::to_string(max_cells) +
-                         "] is empty");
+        throw UsageError("cell budget [" + std::to_string(min_cells) + ", " +
+                         std::to_string(max_cells) + "] is empty");
     if (shards < 1 || shard < 0 || shard >= shards)
-        throw UsageError("shard " + std::to_string(shard) + "/" + std::to_string(shards) + " is not K/N with K < N");
+        throw UsageError("shard " + std::to_string(shard) + "/" + std::to_string(shards) +
+                         " is not K/N with K < N");
     if (order_cmd.empty() && !is_known_sorter(sorter))
-        throw UsageError("unknown sorter '" + sorter + "' (known: " + joined(known_sorters()) + ")");
+        throw UsageError("unknown sorter '" + sorter + "' (known: " + joined(known_sorters()) +
+                         ")");
 }
 
 bool CampaignConfig::same_cases(const CampaignConfig& o) const {
     return seed == o.seed && family_list() == o.family_list() && sizes == o.sizes &&
-           min_cells == o.min_cells && max_cells == o.max_cells && view_kind_list() == o.view_kind_list() &&
-           sorter == o.sorter && order_cmd == o.order_cmd && images == o.images && shards == o.shards;
+           min_cells == o.min_cells && max_cells == o.max_cells &&
+           view_kind_list() == o.view_kind_list() && sorter == o.sorter &&
+           order_cmd == o.order_cmd && images == o.images && shards == o.shards;
 }
 
 std::string CampaignConfig::order_label() const {
@@ -79,7 +86,10 @@ void write_config(JsonWriter& w, const CampaignConfig& c) {
     w.end_array().field("min_cells", c.min_cells).field("max_cells", c.max_cells);
     w.key("view_kinds").begin_array();
     for (ViewKind k : c.view_kind_list()) w.value(to_string(k));
-    w.end_array().field("sorter", c.sorter).field("order_cmd", c.order_cmd).field("images", c.images);
+    w.end_array()
+        .field("sorter", c.sorter)
+        .field("order_cmd", c.order_cmd)
+        .field("images", c.images);
     w.field("shard", c.shard).field("shards", c.shards).end_object();
 }
 
@@ -88,18 +98,20 @@ namespace {
 const Json& member(const Json& j, const char* key, Json::Type type, const std::string& source) {
     const Json* m = j.find(key);
     if (!m) throw InputError(source, key, "missing");
-    if (m->type() != type) throw InputError(source, key, std::string("expected ") + to_string(type));
+    if (m->type() != type)
+        throw InputError(source, key, std::string("expected ") + to_string(type));
     return *m;
 }
 
 uint64_t parse_u64(const std::string& s, const std::string& source, const char* key) {
     uint64_t v = 0;
     auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || end != s.data() + s.size()) throw InputError(source, key, "not an unsigned integer");
+    if (ec != std::errc() || end != s.data() + s.size())
+        throw InputError(source, key, "not an unsigned integer");
     return v;
 }
 
-}  // namespace
+} // namespace
 
 CampaignConfig config_from_json(const Json& j, const std::string& source) {
     if (!j.is_object()) throw InputError(source, "", "expected an object");
@@ -144,7 +156,8 @@ std::vector<std::string> split_list(const std::string& text, const std::string& 
     std::size_t start = 0;
     for (;;) {
         std::size_t comma = text.find(',', start);
-        std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        std::string item =
+            text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
         if (item.empty()) throw UsageError(what + ": empty item in '" + text + "'");
         items.push_back(item);
         if (comma == std::string::npos) return items;
@@ -166,7 +179,9 @@ std::vector<int> parse_sizes(const std::string& text, const std::string& what) {
 
 void parse_shard(const std::string& text, const std::string& what, int& shard, int& shards) {
     std::size_t slash = text.find('/');
-    auto bad = [&] { return UsageError(what + ": expected K/N with 0 <= K < N, found '" + text + "'"); };
+    auto bad = [&] {
+        return UsageError(what + ": expected K/N with 0 <= K < N, found '" + text + "'");
+    };
     if (slash == std::string::npos) throw bad();
     int k = -1, n = 0;
     auto r1 = std::from_chars(text.data(), text.data() + slash, k);
@@ -177,4 +192,4 @@ void parse_shard(const std::string& text, const std::string& what, int& shard, i
     shard = k, shards = n;
 }
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

@@ -1,16 +1,15 @@
 #include "campaign/files.h"
 
-#include <fcntl.h>
-#include <unistd.h>
+#include "core/error.h"
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include "core/error.h"
+#include <unistd.h>
 
 namespace vo::campaign {
 
@@ -32,7 +31,8 @@ std::string read_text(const std::string& path, std::size_t max_bytes) {
     if (!in) throw InputError(path, "", "cannot open");
     std::error_code ec;
     auto size = std::filesystem::file_size(path, ec);
-    if (!ec && size > max_bytes) throw InputError(path, "", "larger than " + std::to_string(max_bytes) + " bytes");
+    if (!ec && size > max_bytes)
+        throw InputError(path, "", "larger than " + std::to_string(max_bytes) + " bytes");
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
@@ -52,7 +52,8 @@ void make_dirs(const std::string& path) {
 
 AppendLog::AppendLog(const std::string& path) : path_(path) {
     fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw ResourceError("cannot open " + path + " for appending: " + std::strerror(errno));
+    if (fd_ < 0)
+        throw ResourceError("cannot open " + path + " for appending: " + std::strerror(errno));
 }
 
 AppendLog::~AppendLog() {
@@ -71,4 +72,4 @@ void AppendLog::append(const std::string& line) {
     }
 }
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

@@ -17,7 +17,7 @@ bool file_exists(const std::string& path);
 void make_dirs(const std::string& path);
 
 class AppendLog {
-public:
+  public:
     // Opens (creating) `path` for appending; ResourceError when it cannot.
     explicit AppendLog(const std::string& path);
     ~AppendLog();
@@ -28,9 +28,9 @@ public:
     // The descriptor, for a crash handler's one async-signal-safe write().
     int fd() const { return fd_; }
 
-private:
+  private:
     std::string path_;
     int fd_ = -1;
 };
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

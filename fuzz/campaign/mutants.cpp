@@ -1,8 +1,5 @@
 #include "campaign/mutants.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include "predicates/exact.h"
 #include "raster/coverage.h"
 #include "raster/pixel_grid.h"
@@ -10,6 +7,9 @@
 #include "sort/pn_relations.h"
 #include "sort/relation_graph.h"
 #include "sort/sxmpvo.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace vo::campaign {
 
@@ -27,7 +27,7 @@ struct Face {
 // A face's hit on one pixel ray: approximate t with an error bound (+inf: unknown).
 struct Hit {
     double t, err;
-    int32_t face;  // index into the Face list
+    int32_t face; // index into the Face list
 };
 
 // Mutation arrows_flip_x: reverse the arrow of every interior triangle whose normal (from its
@@ -38,17 +38,21 @@ void flip_arrows(const Topology& topo, std::vector<int8_t>& arrows) {
     for (std::size_t k = 0; k < tris.size(); ++k) {
         const InteriorTri& t = tris[k];
         const Vec3& a = pts[static_cast<std::size_t>(t.v[0])];
-        Vec3 n = cross(pts[static_cast<std::size_t>(t.v[1])] - a, pts[static_cast<std::size_t>(t.v[2])] - a);
+        Vec3 n = cross(pts[static_cast<std::size_t>(t.v[1])] - a,
+                       pts[static_cast<std::size_t>(t.v[2])] - a);
         if (n.x > 0) arrows[k] = static_cast<int8_t>(-arrows[k]);
     }
 }
 
-std::vector<uint8_t> cells_with_front(const Topology& topo, const std::vector<int8_t>& arrows, const PnGraph& pn) {
+std::vector<uint8_t> cells_with_front(const Topology& topo, const std::vector<int8_t>& arrows,
+                                      const PnGraph& pn) {
     std::vector<uint8_t> has_front(topo.num_cells(), 0);
     const auto& tris = topo.interior_tris();
     for (std::size_t k = 0; k < tris.size(); ++k)
-        if (arrows[k] != 0) has_front[static_cast<std::size_t>(arrows[k] > 0 ? tris[k].inner : tris[k].outer)] = 1;
-    for (std::size_t r = 0; r < pn.relations(); ++r) has_front[static_cast<std::size_t>(pn.occluded(static_cast<int64_t>(r)))] = 1;
+        if (arrows[k] != 0)
+            has_front[static_cast<std::size_t>(arrows[k] > 0 ? tris[k].inner : tris[k].outer)] = 1;
+    for (std::size_t r = 0; r < pn.relations(); ++r)
+        has_front[static_cast<std::size_t>(pn.occluded(static_cast<int64_t>(r)))] = 1;
     return has_front;
 }
 
@@ -60,14 +64,16 @@ bool covers_closed(const Face& f, const Ray& ray, ExactContext& ctx) {
     int zeros = 0;
     for (int k = 0; k < 3; ++k) {
         Sign s = ray_side(*v[k], *v[(k + 1) % 3], ray.origin, ray.dir, ctx);
-        if (s == Sign::zero) ++zeros;
-        else if (s != sigma) return false;
+        if (s == Sign::zero)
+            ++zeros;
+        else if (s != sigma)
+            return false;
     }
     return zeros < 3;
 }
 
 class ReferenceAbuffer {
-public:
+  public:
     ReferenceAbuffer(const Topology& topo, const Camera& cam, Mutation m)
         : topo_(topo), cam_(cam), grid_(cam), mutation_(m),
           lists_(static_cast<std::size_t>(cam.width()) * static_cast<std::size_t>(cam.height())) {}
@@ -81,14 +87,18 @@ public:
         return PnGraph(topo_.num_cells(), std::vector<PnCollector>{pn});
     }
 
-private:
+  private:
     void collect_faces(ExactContext& ctx) {
         const auto& pts = topo_.mesh().points;
         const auto& ext = topo_.exterior_tris();
         for (std::size_t k = 0; k < ext.size(); ++k) {
             const ExteriorTri& t = ext[k];
-            Face f{pts[static_cast<std::size_t>(t.v[0])], pts[static_cast<std::size_t>(t.v[1])],
-                   pts[static_cast<std::size_t>(t.v[2])], t.cell, static_cast<int32_t>(k), Sign::zero};
+            Face f{pts[static_cast<std::size_t>(t.v[0])],
+                   pts[static_cast<std::size_t>(t.v[1])],
+                   pts[static_cast<std::size_t>(t.v[2])],
+                   t.cell,
+                   static_cast<int32_t>(k),
+                   Sign::zero};
             f.facing = cam_.facing(f.a, f.b, f.c, ctx);
             if (f.facing != Sign::zero) faces_.push_back(f);
         }
@@ -101,8 +111,12 @@ private:
         PixelRect rect = projected_rect(cam_, tri, 3, exact_rect);
         if (rect.empty()) return;
         TriangleScan scan;
-        bool any = scan.setup(grid_, f.a, f.b, f.c, grid_.screen(), f.facing, exact_rect ? &rect : nullptr, ctx);
-        if (any) scan.scan(ctx, [&](int i, int j, const PixelHit& h) { lists_[index(i, j)].push_back({h.t, h.t_err, fi}); });
+        bool any = scan.setup(grid_, f.a, f.b, f.c, grid_.screen(), f.facing,
+                              exact_rect ? &rect : nullptr, ctx);
+        if (any)
+            scan.scan(ctx, [&](int i, int j, const PixelHit& h) {
+                lists_[index(i, j)].push_back({h.t, h.t_err, fi});
+            });
         if (mutation_ != Mutation::topleft_inclusive) return;
         PixelRect r = exact_rect ? rect.intersect(grid_.screen()) : grid_.screen();
         for (int j = r.y0; j <= r.y1; ++j)
@@ -119,10 +133,12 @@ private:
     // top-left perturbation (as the A-buffer and the cycle checks use).
     Sign compare(const Hit& x, const Hit& y, const Ray& ray) const {
         double d = x.t - y.t, bound = (x.err + y.err) * (1 + 1e-12);
-        if (std::isfinite(bound) && std::fabs(d) > bound + std::fabs(d) * 0x1p-50) return sign_of(d);
-        const Face &fx = faces_[static_cast<std::size_t>(x.face)], &fy = faces_[static_cast<std::size_t>(y.face)];
-        return exact::compare_hits({fx.a, fx.b, fx.c}, {fy.a, fy.b, fy.c}, ray.origin, ray.dir, cam_.right(),
-                                   -cam_.up(), !cam_.perspective());
+        if (std::isfinite(bound) && std::fabs(d) > bound + std::fabs(d) * 0x1p-50)
+            return sign_of(d);
+        const Face &fx = faces_[static_cast<std::size_t>(x.face)],
+                   &fy = faces_[static_cast<std::size_t>(y.face)];
+        return exact::compare_hits({fx.a, fx.b, fx.c}, {fy.a, fy.b, fy.c}, ray.origin, ray.dir,
+                                   cam_.right(), -cam_.up(), !cam_.perspective());
     }
 
     // Sorts pixel p's list far to near (equal depths: front faces first, so that touching
@@ -136,20 +152,24 @@ private:
         std::sort(l.begin(), l.end(), [&](const Hit& x, const Hit& y) {
             Sign s = compare(x, y, ray);
             if (s != Sign::zero) return s == Sign::positive;
-            Sign fx = faces_[static_cast<std::size_t>(x.face)].facing, fy = faces_[static_cast<std::size_t>(y.face)].facing;
+            Sign fx = faces_[static_cast<std::size_t>(x.face)].facing,
+                 fy = faces_[static_cast<std::size_t>(y.face)].facing;
             return fx != fy ? fx == Sign::positive : x.face < y.face;
         });
         for (std::size_t k = 1; k + 1 < l.size(); k += 2) {
             const Face& front = faces_[static_cast<std::size_t>(l[k].face)];
             const Face& back = faces_[static_cast<std::size_t>(l[k + 1].face)];
             if (front.facing != Sign::positive || back.facing != Sign::negative) continue;
-            const Face& occluded = mutation_ == Mutation::pn_off_by_one ? faces_[static_cast<std::size_t>(l[k - 1].face)] : front;
+            const Face& occluded = mutation_ == Mutation::pn_off_by_one
+                                       ? faces_[static_cast<std::size_t>(l[k - 1].face)]
+                                       : front;
             pn.add(PnFound{back.cell, occluded.cell, back.id, occluded.id, i, j});
         }
     }
 
     std::size_t index(int i, int j) const {
-        return static_cast<std::size_t>(j) * static_cast<std::size_t>(cam_.width()) + static_cast<std::size_t>(i);
+        return static_cast<std::size_t>(j) * static_cast<std::size_t>(cam_.width()) +
+               static_cast<std::size_t>(i);
     }
 
     const Topology& topo_;
@@ -160,15 +180,19 @@ private:
     std::vector<std::vector<Hit>> lists_;
 };
 
-}  // namespace
+} // namespace
 
-MutantSorter::MutantSorter(const Topology& topo, Mutation m) : topo_(topo), planes_(topo), mutation_(m) {}
+MutantSorter::MutantSorter(const Topology& topo, Mutation m)
+    : topo_(topo), planes_(topo), mutation_(m) {}
 
-std::string MutantSorter::name() const { return kNames[static_cast<int>(mutation_)]; }
+std::string MutantSorter::name() const {
+    return kNames[static_cast<int>(mutation_)];
+}
 
 std::string MutantSorter::guarantee() const {
-    return mutation_ == Mutation::none ? "SXMPVO reimplemented from lib/'s pieces (the mutants' control)"
-                                       : "none: a deliberately broken SXMPVO for testing campaigns";
+    return mutation_ == Mutation::none
+               ? "SXMPVO reimplemented from lib/'s pieces (the mutants' control)"
+               : "none: a deliberately broken SXMPVO for testing campaigns";
 }
 
 SortResult MutantSorter::sort(const Camera& cam, const SortOptions& opt) const {
@@ -192,14 +216,17 @@ SortResult MutantSorter::sort(const Camera& cam, const SortOptions& opt) const {
         res.cycles = find_cycles(graph, opt.max_cycles, st.cyclic_components);
         for (Cycle& c : res.cycles) {
             c.verified = true;
-            for (const Relation& r : c.steps) c.verified = c.verified && verify_relation(r, topo_, cam);
+            for (const Relation& r : c.steps)
+                c.verified = c.verified && verify_relation(r, topo_, cam);
         }
     }
     st.exact = ctx.stats;
     return res;
 }
 
-std::vector<std::string> mutant_names() { return {std::begin(kNames), std::end(kNames)}; }
+std::vector<std::string> mutant_names() {
+    return {std::begin(kNames), std::end(kNames)};
+}
 
 bool is_mutant(const std::string& name) {
     return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
@@ -207,8 +234,9 @@ bool is_mutant(const std::string& name) {
 
 std::unique_ptr<Sorter> make_mutant(const std::string& name, const Topology& topo) {
     for (int k = 0; k < 4; ++k)
-        if (name == kNames[k]) return std::make_unique<MutantSorter>(topo, static_cast<Mutation>(k));
+        if (name == kNames[k])
+            return std::make_unique<MutantSorter>(topo, static_cast<Mutation>(k));
     return nullptr;
 }
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

@@ -13,27 +13,27 @@
 //                     entry before the front face (the far side of the far component)
 //   mutant-topleft    the top-left rule replaced by >=: a pixel centre on an edge counts for both
 //                     faces (and a vertex for all faces around it)
-#include <memory>
-#include <string>
-#include <vector>
-
 #include "mesh/topology.h"
 #include "raster/face_planes.h"
 #include "sort/sorter.h"
+
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace vo::campaign {
 
 enum class Mutation : uint8_t { none, arrows_flip_x, pn_off_by_one, topleft_inclusive };
 
 class MutantSorter : public Sorter {
-public:
+  public:
     MutantSorter(const Topology& topo, Mutation m);
     std::string name() const override;
     std::string guarantee() const override;
     // Filtered exact like SXMPVO except for the mutated step (single-threaded, one tile).
     SortResult sort(const Camera& cam, const SortOptions& opt) const override;
 
-private:
+  private:
     const Topology& topo_;
     FacePlanes planes_;
     Mutation mutation_;
@@ -44,4 +44,4 @@ bool is_mutant(const std::string& name);
 // nullptr when `name` is not a mutant.
 std::unique_ptr<Sorter> make_mutant(const std::string& name, const Topology& topo);
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

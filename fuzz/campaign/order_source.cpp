@@ -1,9 +1,9 @@
 #include "campaign/order_source.h"
 
-#include <algorithm>
-
 #include "campaign/mutants.h"
 #include "core/error.h"
+
+#include <algorithm>
 
 namespace vo::campaign {
 
@@ -16,14 +16,17 @@ bool sorter_reports_cycles(const std::string& name) {
 }
 
 class SorterSource : public OrderSource {
-public:
+  public:
     explicit SorterSource(std::string name) : name_(std::move(name)) {}
     std::string label() const override { return "sorter " + name_; }
     bool reports_cycles() const override { return sorter_reports_cycles(name_); }
-    std::string verify_option() const override { return is_mutant(name_) ? "" : "--sorter " + name_; }
+    std::string verify_option() const override {
+        return is_mutant(name_) ? "" : "--sorter " + name_;
+    }
 
     OrderOutcome order(const Topology& topo, const View&, const Camera& cam) override {
-        std::unique_ptr<Sorter> s = is_mutant(name_) ? make_mutant(name_, topo) : make_sorter(name_, topo);
+        std::unique_ptr<Sorter> s =
+            is_mutant(name_) ? make_mutant(name_, topo) : make_sorter(name_, topo);
         SortOptions opt;
         opt.threads = 1;
         SortResult r = s->sort(cam, opt);
@@ -35,11 +38,11 @@ public:
         return out;
     }
 
-private:
+  private:
     std::string name_;
 };
 
-}  // namespace
+} // namespace
 
 std::vector<std::string> known_sorters() {
     std::vector<std::string> names = sorter_names();
@@ -61,4 +64,4 @@ std::unique_ptr<OrderSource> make_sorter_source(const std::string& name) {
     return std::make_unique<SorterSource>(name);
 }
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

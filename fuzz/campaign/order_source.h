@@ -2,28 +2,28 @@
 // Where a campaign's orders come from: a sorter of lib/sort (`--sorter S`), a deliberately
 // broken one (mutants.h), or a user's program run per case (`--order-cmd`, implemented by the
 // command line). Each worker thread owns one source.
+#include "mesh/topology.h"
+#include "sort/sorter.h"
+#include "view/view.h"
+
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "mesh/topology.h"
-#include "sort/sorter.h"
-#include "view/view.h"
-
 namespace vo::campaign {
 
 struct OrderOutcome {
-    std::vector<int32_t> order;  // back to front; empty with `error`
-    bool cyclic = false;         // the sorter reported visibility cycles
-    std::vector<Cycle> cycles;   // witness cycles with their evidence
-    int64_t broken = 0;          // relations ignored to complete the order
-    std::string error;           // non-empty: no order (the user's program failed)
+    std::vector<int32_t> order; // back to front; empty with `error`
+    bool cyclic = false;        // the sorter reported visibility cycles
+    std::vector<Cycle> cycles;  // witness cycles with their evidence
+    int64_t broken = 0;         // relations ignored to complete the order
+    std::string error;          // non-empty: no order (the user's program failed)
 };
 
 class OrderSource {
-public:
+  public:
     virtual ~OrderSource() = default;
     virtual std::string label() const = 0;
     // Whether the source reports visibility cycles with evidence (then a cyclic view that it does
@@ -45,4 +45,4 @@ std::vector<std::string> known_sorters();
 // A source sorting with `name` (one thread per case). UsageError for an unknown name.
 std::unique_ptr<OrderSource> make_sorter_source(const std::string& name);
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

@@ -1,13 +1,13 @@
 #include "campaign/repro.h"
 
-#include <charconv>
-#include <cmath>
-#include <sstream>
-
 #include "campaign/files.h"
 #include "core/error.h"
 #include "core/json.h"
 #include "mesh/io/mesh_io.h"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
 
 namespace vo::campaign {
 
@@ -21,26 +21,37 @@ std::string order_text(const std::vector<int32_t>& order) {
 
 std::string case_json(const ReproInfo& r) {
     JsonWriter w;
-    w.begin_object().field("index", r.index).field("campaign_seed", std::to_string(r.campaign_seed));
+    w.begin_object()
+        .field("index", r.index)
+        .field("campaign_seed", std::to_string(r.campaign_seed));
     w.field("family", r.family).key("params").begin_object();
     for (const auto& [k, v] : r.params) w.field(k, v);
     w.end_object().field("family_seed", std::to_string(r.family_seed)).field("view", r.view_name);
-    w.field("sorter", r.sorter).field("order_cmd", r.order_cmd).field("verify_option", r.verify_option);
-    w.field("kind", to_string(r.kind)).field("message", r.message).field("claim", to_string(r.claim));
-    w.field("images", r.images).field("cells_before", r.cells_before).field("cells", r.cells).end_object();
+    w.field("sorter", r.sorter)
+        .field("order_cmd", r.order_cmd)
+        .field("verify_option", r.verify_option);
+    w.field("kind", to_string(r.kind))
+        .field("message", r.message)
+        .field("claim", to_string(r.claim));
+    w.field("images", r.images)
+        .field("cells_before", r.cells_before)
+        .field("cells", r.cells)
+        .end_object();
     return w.str() + "\n";
 }
 
 const Json& member(const Json& j, const char* key, Json::Type t, const std::string& src) {
     const Json* m = j.find(key);
-    if (!m || m->type() != t) throw InputError(src, key, std::string("missing or not a ") + to_string(t));
+    if (!m || m->type() != t)
+        throw InputError(src, key, std::string("missing or not a ") + to_string(t));
     return *m;
 }
 
 uint64_t u64_of(const std::string& s, const std::string& src, const char* key) {
     uint64_t v = 0;
     auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || end != s.data() + s.size()) throw InputError(src, key, "not an unsigned integer");
+    if (ec != std::errc() || end != s.data() + s.size())
+        throw InputError(src, key, "not an unsigned integer");
     return v;
 }
 
@@ -48,13 +59,15 @@ ReproInfo info_from_json(const Json& j, const std::string& src) {
     using T = Json::Type;
     ReproInfo r;
     r.index = static_cast<int64_t>(member(j, "index", T::number, src).as_number());
-    r.campaign_seed = u64_of(member(j, "campaign_seed", T::string, src).as_string(), src, "campaign_seed");
+    r.campaign_seed =
+        u64_of(member(j, "campaign_seed", T::string, src).as_string(), src, "campaign_seed");
     r.family = member(j, "family", T::string, src).as_string();
     for (const auto& [k, v] : member(j, "params", T::object, src).as_object()) {
         if (!v.is_string()) throw InputError(src, "params", "values must be strings");
         r.params[k] = v.as_string();
     }
-    r.family_seed = u64_of(member(j, "family_seed", T::string, src).as_string(), src, "family_seed");
+    r.family_seed =
+        u64_of(member(j, "family_seed", T::string, src).as_string(), src, "family_seed");
     r.view_name = member(j, "view", T::string, src).as_string();
     r.sorter = member(j, "sorter", T::string, src).as_string();
     r.order_cmd = member(j, "order_cmd", T::string, src).as_string();
@@ -80,14 +93,17 @@ std::string gen_command(const ReproInfo& r) {
 
 std::string readme(const std::string& dir, const ReproInfo& r, const View& v) {
     std::ostringstream s;
-    s << "visorder fuzz reproducer: case " << r.index << " of the campaign with seed " << r.campaign_seed << "\n";
-    s << "order: " << (r.order_cmd.empty() ? "sorter " + r.sorter : "order-cmd '" + r.order_cmd + "'") << "\n";
+    s << "visorder fuzz reproducer: case " << r.index << " of the campaign with seed "
+      << r.campaign_seed << "\n";
+    s << "order: "
+      << (r.order_cmd.empty() ? "sorter " + r.sorter : "order-cmd '" + r.order_cmd + "'") << "\n";
     s << "failure: " << to_string(r.kind) << ": " << r.message << "\n";
-    s << "shrunk from " << r.cells_before << " to " << r.cells << " cells; image " << v.width << "x" << v.height
-      << " " << to_string(v.projection) << " (view " << r.view_name << ")\n\n";
+    s << "shrunk from " << r.cells_before << " to " << r.cells << " cells; image " << v.width << "x"
+      << v.height << " " << to_string(v.projection) << " (view " << r.view_name << ")\n\n";
     s << "replay:\n" << replay_commands(dir, r) << "\n";
     s << "the original case (before shrinking):\n  " << gen_command(r) << "\n\n";
-    s << "files: mesh.vtk (VTK legacy binary, exact), view.json, order.txt (the failing order, one\n"
+    s << "files: mesh.vtk (VTK legacy binary, exact), view.json, order.txt (the failing order, "
+         "one\n"
          "cell id per line, back to front), case.json, regression_test.cpp.txt (literal data)\n";
     return s.str();
 }
@@ -104,31 +120,40 @@ std::string hex_literal(double v) {
 
 std::string vec_literal(const Vec3& p) {
     std::string s = "{";
-    s.append(hex_literal(p.x)).append(", ").append(hex_literal(p.y)).append(", ").append(hex_literal(p.z));
+    s.append(hex_literal(p.x))
+        .append(", ")
+        .append(hex_literal(p.y))
+        .append(", ")
+        .append(hex_literal(p.z));
     return s.append("}");
 }
 
 std::string expectation(const ReproInfo& r) {
     switch (r.kind) {
     case FailureKind::violations:
-        return "    EXPECT_TRUE(sr.cyclic() || vo::check_order(lists, sr.order, m.num_cells()).ok());\n";
+        return "    EXPECT_TRUE(sr.cyclic() || vo::check_order(lists, sr.order, "
+               "m.num_cells()).ok());\n";
     case FailureKind::cycle_missed:
-        return "    EXPECT_TRUE(sr.cyclic()) << \"no order is correct, yet no cycle was reported\";\n";
+        return "    EXPECT_TRUE(sr.cyclic()) << \"no order is correct, yet no cycle was "
+               "reported\";\n";
     case FailureKind::cycle_unverified:
         return "    for (const vo::Cycle& c : sr.cycles) EXPECT_TRUE(c.verified);\n";
-    case FailureKind::false_cycle: return "    EXPECT_FALSE(sr.cyclic());\n";
+    case FailureKind::false_cycle:
+        return "    EXPECT_FALSE(sr.cyclic());\n";
     default:
-        return "    // failure kind " + std::string(to_string(r.kind)) + ": state the expectation by hand\n"
+        return "    // failure kind " + std::string(to_string(r.kind)) +
+               ": state the expectation by hand\n"
                "    EXPECT_TRUE(vo::check_order(lists, sr.order, m.num_cells()).ok());\n";
     }
 }
 
-}  // namespace
+} // namespace
 
 std::string replay_commands(const std::string& dir, const ReproInfo& r) {
     std::string s = "  visorder fuzz --replay " + dir + "\n";
     std::string in = "  cd " + dir + " && ";
-    if (!r.verify_option.empty()) s += in + "visorder verify mesh.vtk --view view.json " + r.verify_option + " --no-images\n";
+    if (!r.verify_option.empty())
+        s += in + "visorder verify mesh.vtk --view view.json " + r.verify_option + " --no-images\n";
     if (r.kind == FailureKind::false_cycle || r.kind == FailureKind::cycle_unverified ||
         r.kind == FailureKind::cycle_missed)
         s += in + "visorder cycles mesh.vtk --view view.json\n";
@@ -137,14 +162,16 @@ std::string replay_commands(const std::string& dir, const ReproInfo& r) {
 
 std::string literal_test(const ReproInfo& r, const Mesh& m, const View& v) {
     std::ostringstream s;
-    s << "// Regression: fuzz campaign case " << r.index << " (seed " << r.campaign_seed << ", family " << r.family
-      << ", view " << r.view_name << "), " << to_string(r.kind) << ": " << r.message << "\n";
+    s << "// Regression: fuzz campaign case " << r.index << " (seed " << r.campaign_seed
+      << ", family " << r.family << ", view " << r.view_name << "), " << to_string(r.kind) << ": "
+      << r.message << "\n";
     s << "TEST(FuzzRegression, Case" << r.index << ") {\n    vo::Mesh m;\n    m.points = {\n";
     for (const Vec3& p : m.points) s << "        " << vec_literal(p) << ",\n";
     s << "    };\n";
     if (!m.point_scalars.empty()) {
         s << "    m.point_scalars = {";
-        for (std::size_t k = 0; k < m.point_scalars.size(); ++k) s << (k ? ", " : "") << hex_literal(m.point_scalars[k]);
+        for (std::size_t k = 0; k < m.point_scalars.size(); ++k)
+            s << (k ? ", " : "") << hex_literal(m.point_scalars[k]);
         s << "};\n    m.scalar_name = \"scalar\";\n";
     }
     for (std::size_t c = 0; c < m.num_cells(); ++c) {
@@ -157,7 +184,8 @@ std::string literal_test(const ReproInfo& r, const Mesh& m, const View& v) {
     s << "    v.eye = " << vec_literal(v.eye) << ", v.target = " << vec_literal(v.target) << ";\n";
     s << "    v.up = " << vec_literal(v.up) << ";\n";
     if (v.projection == Projection::orthographic)
-        s << "    v.projection = vo::Projection::orthographic, v.ortho_height = " << hex_literal(v.ortho_height) << ";\n";
+        s << "    v.projection = vo::Projection::orthographic, v.ortho_height = "
+          << hex_literal(v.ortho_height) << ";\n";
     else
         s << "    v.fovy_deg = " << hex_literal(v.fovy_deg) << ";\n";
     s << "    vo::Topology topo(m);\n    vo::Camera cam(v);\n";
@@ -188,4 +216,4 @@ Repro read_repro(const std::string& dir) {
     return r;
 }
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

@@ -4,15 +4,15 @@
 // to front), case.json (what failed and how to check it again), README.txt (the failure and
 // one-line commands that replay it) and regression_test.cpp.txt (a GoogleTest with the mesh and
 // the view as literal data, hexadecimal floating point, ready for tests/).
-#include <cstdint>
-#include <map>
-#include <string>
-#include <vector>
-
 #include "campaign/run_case.h"
 #include "campaign/truth.h"
 #include "mesh/mesh.h"
 #include "view/view.h"
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
 
 namespace vo::campaign {
 
@@ -23,12 +23,12 @@ struct ReproInfo {
     std::map<std::string, std::string> params;
     uint64_t family_seed = 0;
     std::string view_name;
-    std::string sorter;         // the sorter or mutant (when order_cmd is empty)
-    std::string order_cmd;      // the user's sorter
-    std::string verify_option;  // "--sorter sxmpvo" or "--order order.txt" (empty: none)
+    std::string sorter;        // the sorter or mutant (when order_cmd is empty)
+    std::string order_cmd;     // the user's sorter
+    std::string verify_option; // "--sorter sxmpvo" or "--order order.txt" (empty: none)
     FailureKind kind = FailureKind::none;
     std::string message;
-    TruthKind claim = TruthKind::unknown;  // the truth that holds for the shrunk case
+    TruthKind claim = TruthKind::unknown; // the truth that holds for the shrunk case
     bool images = false;
     int64_t cells_before = 0;
     int64_t cells = 0;
@@ -52,4 +52,4 @@ std::string replay_commands(const std::string& dir, const ReproInfo& info);
 // A GoogleTest reproducing the failure with literal data (exact: hexadecimal floats).
 std::string literal_test(const ReproInfo& info, const Mesh& mesh, const View& view);
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

@@ -1,20 +1,23 @@
 #include "campaign/results.h"
 
+#include "campaign/files.h"
+#include "core/error.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <set>
 #include <sstream>
 
-#include "campaign/files.h"
-#include "core/error.h"
-
 namespace vo::campaign {
 
 namespace {
 
 void write_times(JsonWriter& w, const CaseTimes& t) {
-    w.begin_object().field("generate", t.generate).field("topology", t.topology).field("sort", t.sort);
+    w.begin_object()
+        .field("generate", t.generate)
+        .field("topology", t.topology)
+        .field("sort", t.sort);
     w.field("oracle_build", t.oracle_build).field("trace", t.trace).field("check", t.check);
     w.field("render", t.render).field("shrink", t.shrink).end_object();
 }
@@ -38,8 +41,10 @@ bool flag(const Json& j, const char* key, const std::string& src) {
 CaseTimes times_from_json(const Json& j, const std::string& src) {
     if (!j.is_object()) throw InputError(src, "times", "not an object");
     CaseTimes t;
-    t.generate = num(j, "generate", src), t.topology = num(j, "topology", src), t.sort = num(j, "sort", src);
-    t.oracle_build = num(j, "oracle_build", src), t.trace = num(j, "trace", src), t.check = num(j, "check", src);
+    t.generate = num(j, "generate", src), t.topology = num(j, "topology", src),
+    t.sort = num(j, "sort", src);
+    t.oracle_build = num(j, "oracle_build", src), t.trace = num(j, "trace", src),
+    t.check = num(j, "check", src);
     t.render = num(j, "render", src), t.shrink = num(j, "shrink", src);
     return t;
 }
@@ -53,7 +58,7 @@ auto enum_of(const std::string& text, const std::string& src, const char* key, P
     }
 }
 
-}  // namespace
+} // namespace
 
 void fill_record(CaseRecord& r, const CaseCheck& c) {
     r.outcome = c.outcome, r.kind = c.kind, r.message = c.message, r.cells = c.cells;
@@ -71,22 +76,39 @@ std::string record_line(const CaseRecord& r) {
     JsonWriter w(false);
     w.begin_object().field("index", r.index).field("family", r.family).key("params").begin_object();
     for (const auto& [k, v] : r.params) w.field(k, v);
-    w.end_object().field("family_seed", std::to_string(r.family_seed)).field("cell_budget", r.cell_budget);
+    w.end_object()
+        .field("family_seed", std::to_string(r.family_seed))
+        .field("cell_budget", r.cell_budget);
     w.field("view_name", r.view_name).key("view");
-    if (r.view_name.empty()) w.null();  // no case (skipped): no view
-    else write_view(w, r.view);
-    w.field("outcome", to_string(r.outcome)).field("kind", to_string(r.kind)).field("message", r.message);
-    w.field("cells", r.cells).field("covered_pixels", r.covered_pixels).field("violating_pixels", r.violating_pixels);
+    if (r.view_name.empty())
+        w.null(); // no case (skipped): no view
+    else
+        write_view(w, r.view);
+    w.field("outcome", to_string(r.outcome))
+        .field("kind", to_string(r.kind))
+        .field("message", r.message);
+    w.field("cells", r.cells)
+        .field("covered_pixels", r.covered_pixels)
+        .field("violating_pixels", r.violating_pixels);
     w.field("reported_cyclic", r.reported_cyclic).field("oracle_cyclic", r.oracle_cyclic);
-    w.field("cycles", r.cycles).field("cycles_verified", r.cycles_verified).field("claim", to_string(r.claim));
-    w.field("images", r.images).field("image_max_abs", r.image_max_abs).field("image_differing", r.image_differing);
+    w.field("cycles", r.cycles)
+        .field("cycles_verified", r.cycles_verified)
+        .field("claim", to_string(r.claim));
+    w.field("images", r.images)
+        .field("image_max_abs", r.image_max_abs)
+        .field("image_differing", r.image_differing);
     w.field("rays", r.rays).key("times");
     write_times(w, r.times);
-    w.field("seconds", r.seconds).field("repro", r.repro).field("repro_cells", r.repro_cells).end_object();
+    w.field("seconds", r.seconds)
+        .field("repro", r.repro)
+        .field("repro_cells", r.repro_cells)
+        .end_object();
     return w.str();
 }
 
-std::string start_line(int64_t index) { return "{\"start\":" + std::to_string(index) + "}"; }
+std::string start_line(int64_t index) {
+    return "{\"start\":" + std::to_string(index) + "}";
+}
 
 std::string crash_line(int64_t index, const char* signal_name) {
     return "{\"index\":" + std::to_string(index) + ",\"crash\":\"" + signal_name + "\"}";
@@ -98,12 +120,14 @@ CaseRecord record_from_json(const Json& j, const std::string& src) {
     r.index = static_cast<int64_t>(num(j, "index", src));
     if (const Json* crash = j.find("crash")) {
         r.outcome = Outcome::fail, r.kind = FailureKind::crash;
-        r.message = "the process died of " + (crash->is_string() ? crash->as_string() : "a signal") + " during this case";
+        r.message = "the process died of " +
+                    (crash->is_string() ? crash->as_string() : "a signal") + " during this case";
         return r;
     }
     r.family = str(j, "family", src);
     const Json* params = j.find("params");
-    if (!params || !params->is_object()) throw InputError(src, "params", "missing or not an object");
+    if (!params || !params->is_object())
+        throw InputError(src, "params", "missing or not an object");
     for (const auto& [k, v] : params->as_object()) r.params[k] = v.is_string() ? v.as_string() : "";
     const std::string& seed = str(j, "family_seed", src);
     std::from_chars(seed.data(), seed.data() + seed.size(), r.family_seed);
@@ -119,8 +143,10 @@ CaseRecord record_from_json(const Json& j, const std::string& src) {
     r.cells = static_cast<int64_t>(num(j, "cells", src));
     r.covered_pixels = static_cast<int64_t>(num(j, "covered_pixels", src));
     r.violating_pixels = static_cast<int64_t>(num(j, "violating_pixels", src));
-    r.reported_cyclic = flag(j, "reported_cyclic", src), r.oracle_cyclic = flag(j, "oracle_cyclic", src);
-    r.cycles = static_cast<int>(num(j, "cycles", src)), r.cycles_verified = static_cast<int>(num(j, "cycles_verified", src));
+    r.reported_cyclic = flag(j, "reported_cyclic", src),
+    r.oracle_cyclic = flag(j, "oracle_cyclic", src);
+    r.cycles = static_cast<int>(num(j, "cycles", src)),
+    r.cycles_verified = static_cast<int>(num(j, "cycles_verified", src));
     r.images = flag(j, "images", src), r.image_max_abs = num(j, "image_max_abs", src);
     r.image_differing = static_cast<int64_t>(num(j, "image_differing", src));
     r.rays = static_cast<uint64_t>(num(j, "rays", src));
@@ -128,7 +154,8 @@ CaseRecord record_from_json(const Json& j, const std::string& src) {
     if (!times) throw InputError(src, "times", "missing");
     r.times = times_from_json(*times, src);
     r.seconds = num(j, "seconds", src);
-    r.repro = str(j, "repro", src), r.repro_cells = static_cast<int64_t>(num(j, "repro_cells", src));
+    r.repro = str(j, "repro", src),
+    r.repro_cells = static_cast<int64_t>(num(j, "repro_cells", src));
     return r;
 }
 
@@ -167,10 +194,18 @@ Summary summarize(const std::vector<CaseRecord>& records) {
         FamilyCounts& f = s.families[r.family.empty() ? "(unknown)" : r.family];
         ++f.cases, f.cells += r.cells;
         switch (r.outcome) {
-        case Outcome::pass: ++s.pass, ++f.pass; break;
-        case Outcome::cyclic: ++s.cyclic, ++f.cyclic; break;
-        case Outcome::fail: ++s.fail, ++f.fail, ++s.failures[to_string(r.kind)]; break;
-        case Outcome::skip: ++s.skip, ++f.skip; break;
+        case Outcome::pass:
+            ++s.pass, ++f.pass;
+            break;
+        case Outcome::cyclic:
+            ++s.cyclic, ++f.cyclic;
+            break;
+        case Outcome::fail:
+            ++s.fail, ++f.fail, ++s.failures[to_string(r.kind)];
+            break;
+        case Outcome::skip:
+            ++s.skip, ++f.skip;
+            break;
         }
         std::string view = r.view_name.substr(0, r.view_name.find(':'));
         ++s.views[view.empty() ? "(none)" : view];
@@ -182,12 +217,20 @@ Summary summarize(const std::vector<CaseRecord>& records) {
 void write_summary_json(JsonWriter& w, const Summary& s, const CampaignConfig& c) {
     w.begin_object().key("campaign");
     write_config(w, c);
-    w.field("cases", s.cases).field("pass", s.pass).field("cyclic", s.cyclic).field("fail", s.fail).field("skip", s.skip);
+    w.field("cases", s.cases)
+        .field("pass", s.pass)
+        .field("cyclic", s.cyclic)
+        .field("fail", s.fail)
+        .field("skip", s.skip);
     w.key("failures").begin_object();
     for (const auto& [k, n] : s.failures) w.field(k, n);
     w.end_object().key("families").begin_object();
     for (const auto& [name, f] : s.families) {
-        w.key(name).begin_object().field("cases", f.cases).field("pass", f.pass).field("cyclic", f.cyclic);
+        w.key(name)
+            .begin_object()
+            .field("cases", f.cases)
+            .field("pass", f.pass)
+            .field("cyclic", f.cyclic);
         w.field("fail", f.fail).field("skip", f.skip).field("cells", f.cells).end_object();
     }
     w.end_object().key("views").begin_object();
@@ -195,7 +238,8 @@ void write_summary_json(JsonWriter& w, const Summary& s, const CampaignConfig& c
     w.end_object().field("wall_seconds", s.wall_seconds).field("cpu_seconds", s.cpu_seconds);
     w.field("workers", s.workers).field("cases_per_second", s.cases_per_second());
     w.field("case_seconds", s.case_seconds).field("rays", s.rays).field("cells", s.cells);
-    w.field("rays_per_trace_second", s.times.trace > 0 ? static_cast<double>(s.rays) / s.times.trace : 0.0);
+    w.field("rays_per_trace_second",
+            s.times.trace > 0 ? static_cast<double>(s.rays) / s.times.trace : 0.0);
     w.key("stage_seconds");
     write_times(w, s.times);
     w.end_object();
@@ -214,33 +258,39 @@ std::string padded(const std::string& s, std::size_t width, bool right = true) {
     return right ? std::string(width - s.size(), ' ') + s : s + std::string(width - s.size(), ' ');
 }
 
-}  // namespace
+} // namespace
 
 std::string summary_text(const Summary& s, const CampaignConfig& c) {
     std::ostringstream o;
-    o << "campaign: " << s.cases << " cases (" << c.order_label() << "), " << fixed(s.wall_seconds, 1) << " s wall, "
-      << fixed(s.cpu_seconds, 1) << " s CPU, " << fixed(s.cases_per_second(), 1) << " cases/s on " << s.workers
-      << " workers\n";
-    o << "outcomes: " << s.pass << " pass, " << s.cyclic << " cyclic, " << s.fail << " fail, " << s.skip << " skip\n";
+    o << "campaign: " << s.cases << " cases (" << c.order_label() << "), "
+      << fixed(s.wall_seconds, 1) << " s wall, " << fixed(s.cpu_seconds, 1) << " s CPU, "
+      << fixed(s.cases_per_second(), 1) << " cases/s on " << s.workers << " workers\n";
+    o << "outcomes: " << s.pass << " pass, " << s.cyclic << " cyclic, " << s.fail << " fail, "
+      << s.skip << " skip\n";
     o << "failures:";
     if (s.failures.empty()) o << " none";
     for (const auto& [k, n] : s.failures) o << " " << k << " " << n;
-    o << "\n" << padded("family", 14, false) << padded("cases", 7) << padded("pass", 7) << padded("cyclic", 7)
-      << padded("fail", 6) << padded("skip", 6) << padded("cells", 10) << "\n";
+    o << "\n"
+      << padded("family", 14, false) << padded("cases", 7) << padded("pass", 7)
+      << padded("cyclic", 7) << padded("fail", 6) << padded("skip", 6) << padded("cells", 10)
+      << "\n";
     for (const auto& [name, f] : s.families)
-        o << "  " << padded(name, 12, false) << padded(std::to_string(f.cases), 7) << padded(std::to_string(f.pass), 7)
-          << padded(std::to_string(f.cyclic), 7) << padded(std::to_string(f.fail), 6)
-          << padded(std::to_string(f.skip), 6) << padded(std::to_string(f.cells), 10) << "\n";
+        o << "  " << padded(name, 12, false) << padded(std::to_string(f.cases), 7)
+          << padded(std::to_string(f.pass), 7) << padded(std::to_string(f.cyclic), 7)
+          << padded(std::to_string(f.fail), 6) << padded(std::to_string(f.skip), 6)
+          << padded(std::to_string(f.cells), 10) << "\n";
     o << "views:";
     for (const auto& [k, n] : s.views) o << " " << k << " " << n;
     const CaseTimes& t = s.times;
-    o << "\nstage seconds (summed over cases): generate " << fixed(t.generate, 2) << ", topology " << fixed(t.topology, 2)
-      << ", sort " << fixed(t.sort, 2) << ", oracle build " << fixed(t.oracle_build, 2) << ", trace "
-      << fixed(t.trace, 2) << ", check " << fixed(t.check, 2) << ", render " << fixed(t.render, 2) << ", shrink "
-      << fixed(t.shrink, 2) << "\n";
-    o << "oracle: " << s.rays << " rays, " << fixed(t.trace > 0 ? static_cast<double>(s.rays) / t.trace : 0, 0)
+    o << "\nstage seconds (summed over cases): generate " << fixed(t.generate, 2) << ", topology "
+      << fixed(t.topology, 2) << ", sort " << fixed(t.sort, 2) << ", oracle build "
+      << fixed(t.oracle_build, 2) << ", trace " << fixed(t.trace, 2) << ", check "
+      << fixed(t.check, 2) << ", render " << fixed(t.render, 2) << ", shrink " << fixed(t.shrink, 2)
+      << "\n";
+    o << "oracle: " << s.rays << " rays, "
+      << fixed(t.trace > 0 ? static_cast<double>(s.rays) / t.trace : 0, 0)
       << " rays per trace second\n";
     return o.str();
 }
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

@@ -4,15 +4,15 @@
 // finished), "start" lines marking cases in flight (a case started and never finished is run
 // again on --resume; one whose process crashed carries a crash record), and the summary over
 // all records: cases per family, outcomes, failures by kind, time per stage, cases per second.
-#include <cstdint>
-#include <map>
-#include <string>
-#include <vector>
-
 #include "campaign/config.h"
 #include "campaign/run_case.h"
 #include "core/json.h"
 #include "view/view.h"
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
 
 namespace vo::campaign {
 
@@ -53,9 +53,9 @@ std::string crash_line(int64_t index, const char* signal_name);
 CaseRecord record_from_json(const Json& j, const std::string& source);
 
 struct ResultsFile {
-    std::vector<CaseRecord> records;  // one per index (the last line for an index wins), by index
-    std::vector<int64_t> unfinished;  // started, no record: to run again
-    int64_t bad_lines = 0;            // unparsable lines (a line cut by a kill), ignored
+    std::vector<CaseRecord> records; // one per index (the last line for an index wins), by index
+    std::vector<int64_t> unfinished; // started, no record: to run again
+    int64_t bad_lines = 0;           // unparsable lines (a line cut by a kill), ignored
 };
 // A missing file reads as empty.
 ResultsFile read_results(const std::string& path);
@@ -67,19 +67,21 @@ struct FamilyCounts {
 struct Summary {
     int64_t cases = 0, pass = 0, cyclic = 0, fail = 0, skip = 0;
     std::map<std::string, FamilyCounts> families;
-    std::map<std::string, int64_t> failures;  // by kind
-    std::map<std::string, int64_t> views;     // cases by view kind
-    CaseTimes times;                          // summed over cases (thread time)
-    double case_seconds = 0;                  // summed wall time of the cases
+    std::map<std::string, int64_t> failures; // by kind
+    std::map<std::string, int64_t> views;    // cases by view kind
+    CaseTimes times;                         // summed over cases (thread time)
+    double case_seconds = 0;                 // summed wall time of the cases
     uint64_t rays = 0;
     int64_t cells = 0;
     double wall_seconds = 0, cpu_seconds = 0; // of the campaign runs
     unsigned workers = 0;
-    double cases_per_second() const { return wall_seconds > 0 ? static_cast<double>(cases) / wall_seconds : 0; }
+    double cases_per_second() const {
+        return wall_seconds > 0 ? static_cast<double>(cases) / wall_seconds : 0;
+    }
 };
 
 Summary summarize(const std::vector<CaseRecord>& records);
 void write_summary_json(JsonWriter& w, const Summary& s, const CampaignConfig& c);
 std::string summary_text(const Summary& s, const CampaignConfig& c);
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

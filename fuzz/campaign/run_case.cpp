@@ -1,8 +1,5 @@
 #include "campaign/run_case.h"
 
-#include <algorithm>
-#include <new>
-
 #include "core/error.h"
 #include "core/timer.h"
 #include "oracle/oracle.h"
@@ -10,14 +7,18 @@
 #include "oracle/verify.h"
 #include "render/renderer.h"
 
+#include <algorithm>
+#include <new>
+
 namespace vo::campaign {
 
 namespace {
 
 const char* const kOutcomes[] = {"pass", "cyclic", "fail", "skip"};
-const char* const kKinds[kFailureKinds] = {"none",           "violations", "cycle_missed", "cycle_unverified",
-                                           "false_cycle",    "truth_mismatch", "invalid_mesh", "image",  "sorter_error",
-                                           "error",          "crash"};
+const char* const kKinds[kFailureKinds] = {
+    "none",         "violations",     "cycle_missed", "cycle_unverified",
+    "false_cycle",  "truth_mismatch", "invalid_mesh", "image",
+    "sorter_error", "error",          "crash"};
 
 // A transfer function over the mesh's scalar range with about 2 optical depths across the
 // mesh's diagonal, so that image differences from order show.
@@ -39,8 +40,9 @@ std::string violation_text(const OrderCheck& c) {
     std::string s = std::to_string(c.violating_pixels) + " violating pixels";
     if (!c.first.empty()) {
         const OrderViolation& v = c.first.front();
-        s += ", first (" + std::to_string(v.i) + ", " + std::to_string(v.j) + "): cell " + std::to_string(v.near_cell) +
-             " is nearer than cell " + std::to_string(v.far_cell) + " but composited before it";
+        s += ", first (" + std::to_string(v.i) + ", " + std::to_string(v.j) + "): cell " +
+             std::to_string(v.near_cell) + " is nearer than cell " + std::to_string(v.far_cell) +
+             " but composited before it";
     }
     return s;
 }
@@ -53,33 +55,43 @@ void fail(CaseCheck& r, FailureKind k, std::string message) {
 void classify(CaseCheck& r, const OrderCheck& oc, bool reports_cycles, bool all_convex) {
     const bool R = r.reported_cyclic, O = r.oracle_cyclic, X = !oc.ok();
     if (r.overlapping_pairs > 0)
-        return fail(r, FailureKind::invalid_mesh, std::to_string(r.overlapping_pairs) +
-                                                      " pairs of segments overlap: cells of the mesh overlap");    if (R && r.cycles_verified < r.cycles)
+        return fail(r, FailureKind::invalid_mesh,
+                    std::to_string(r.overlapping_pairs) +
+                        " pairs of segments overlap: cells of the mesh overlap");
+    if (R && r.cycles_verified < r.cycles)
         return fail(r, FailureKind::cycle_unverified,
-                    std::to_string(r.cycles - r.cycles_verified) + " of " + std::to_string(r.cycles) +
-                        " reported cycles do not re-check exactly");
+                    std::to_string(r.cycles - r.cycles_verified) + " of " +
+                        std::to_string(r.cycles) + " reported cycles do not re-check exactly");
     if (R && r.claim == TruthKind::acyclic)
-        return fail(r, FailureKind::false_cycle, "a cycle reported on a view the ground truth says is acyclic");
+        return fail(r, FailureKind::false_cycle,
+                    "a cycle reported on a view the ground truth says is acyclic");
     if (O && r.claim == TruthKind::acyclic)
-        return fail(r, FailureKind::truth_mismatch, "the oracle's lists admit no order, the ground truth says acyclic");
+        return fail(r, FailureKind::truth_mismatch,
+                    "the oracle's lists admit no order, the ground truth says acyclic");
     if (!O && r.claim == TruthKind::cyclic)
-        return fail(r, FailureKind::truth_mismatch, "an order consistent with the oracle's lists exists, the ground truth says cyclic");
+        return fail(
+            r, FailureKind::truth_mismatch,
+            "an order consistent with the oracle's lists exists, the ground truth says cyclic");
     if (reports_cycles && !R && (O || r.claim == TruthKind::cyclic))
-        return fail(r, FailureKind::cycle_missed, "no order is correct for this view, and no cycle was reported (" +
-                                                      violation_text(oc) + ")");
+        return fail(r, FailureKind::cycle_missed,
+                    "no order is correct for this view, and no cycle was reported (" +
+                        violation_text(oc) + ")");
     if (!R && !O && X) return fail(r, FailureKind::violations, violation_text(oc));
     if (r.images && !X && all_convex && r.image_differing > 0)
-        return fail(r, FailureKind::image, std::to_string(r.image_differing) +
-                                               " pixels differ from the oracle's image with a correct order");
+        return fail(r, FailureKind::image,
+                    std::to_string(r.image_differing) +
+                        " pixels differ from the oracle's image with a correct order");
     if (R || O) {
         r.outcome = Outcome::cyclic;
-        r.message = R ? std::to_string(r.cycles) + " cycles reported and re-checked" : "no order is correct for this view";
+        r.message = R ? std::to_string(r.cycles) + " cycles reported and re-checked"
+                      : "no order is correct for this view";
         return;
     }
     r.outcome = Outcome::pass;
 }
 
-void run_steps(const Mesh& mesh, const View& view, const CheckOptions& opt, OrderSource& source, CaseCheck& r) {
+void run_steps(const Mesh& mesh, const View& view, const CheckOptions& opt, OrderSource& source,
+               CaseCheck& r) {
     Stopwatch clock;
     Camera cam(view, "case view");
     Topology topo(mesh);
@@ -114,9 +126,11 @@ void run_steps(const Mesh& mesh, const View& view, const CheckOptions& opt, Orde
     r.order = std::move(oo.order);
 }
 
-}  // namespace
+} // namespace
 
-const char* to_string(Outcome o) { return kOutcomes[static_cast<int>(o)]; }
+const char* to_string(Outcome o) {
+    return kOutcomes[static_cast<int>(o)];
+}
 
 Outcome parse_outcome(const std::string& s) {
     for (int k = 0; k < 4; ++k)
@@ -124,7 +138,9 @@ Outcome parse_outcome(const std::string& s) {
     throw UsageError("unknown outcome '" + s + "'");
 }
 
-const char* to_string(FailureKind k) { return kKinds[static_cast<int>(k)]; }
+const char* to_string(FailureKind k) {
+    return kKinds[static_cast<int>(k)];
+}
 
 FailureKind parse_failure_kind(const std::string& s) {
     for (int k = 0; k < kFailureKinds; ++k)
@@ -138,7 +154,8 @@ CaseTimes& CaseTimes::operator+=(const CaseTimes& o) {
     return *this;
 }
 
-CaseCheck run_check(const Mesh& mesh, const View& view, const CheckOptions& opt, OrderSource& source) {
+CaseCheck run_check(const Mesh& mesh, const View& view, const CheckOptions& opt,
+                    OrderSource& source) {
     CaseCheck r;
     r.cells = static_cast<int64_t>(mesh.num_cells());
     r.claim = opt.claim;
@@ -153,4 +170,4 @@ CaseCheck run_check(const Mesh& mesh, const View& view, const CheckOptions& opt,
     return r;
 }
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

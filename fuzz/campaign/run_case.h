@@ -3,58 +3,60 @@
 // the order's violations, whether any order is consistent with the lists at all, the reported
 // cycles against the ground truth, and optionally the rendered image against the oracle's.
 // The verdict is exact (given exact pixel lists); image errors are approximate measures.
-#include <cstdint>
-#include <string>
-#include <vector>
-
 #include "campaign/order_source.h"
 #include "campaign/truth.h"
 #include "mesh/mesh.h"
 #include "view/view.h"
 
+#include <cstdint>
+#include <string>
+#include <vector>
+
 namespace vo::campaign {
 
 enum class Outcome : uint8_t {
-    pass,    // no violation, no cycle
-    cyclic,  // a cyclic view, handled as it must be (reported with evidence that re-checks, or
-             // no order consistent with the oracle's lists exists)
-    fail,    // see FailureKind
-    skip,    // no case (no parameters fit the budget)
+    pass,   // no violation, no cycle
+    cyclic, // a cyclic view, handled as it must be (reported with evidence that re-checks, or
+            // no order consistent with the oracle's lists exists)
+    fail,   // see FailureKind
+    skip,   // no case (no parameters fit the budget)
 };
 const char* to_string(Outcome o);
 Outcome parse_outcome(const std::string& s);
 
 enum class FailureKind : uint8_t {
     none,
-    violations,        // not reported cyclic, yet the order violates some pixel
-    cycle_missed,      // no order is correct (oracle or ground truth) and no cycle was reported
-    cycle_unverified,  // a reported cycle whose evidence does not re-check exactly
-    false_cycle,       // a cycle reported where the ground truth says there is none
-    truth_mismatch,    // the oracle contradicts the family's ground truth (family or oracle bug)
-    invalid_mesh,      // the generated mesh breaks the families' contract: overlapping cells
-    image,             // a correct order of convex cells whose image is not the oracle's
-    sorter_error,      // the user's sorter failed (exit status, missing or malformed order)
-    error,             // an exception (invalid generated mesh, a sorter's bad order, ...)
-    crash,             // the campaign died during the case (recorded on --resume)
+    violations,       // not reported cyclic, yet the order violates some pixel
+    cycle_missed,     // no order is correct (oracle or ground truth) and no cycle was reported
+    cycle_unverified, // a reported cycle whose evidence does not re-check exactly
+    false_cycle,      // a cycle reported where the ground truth says there is none
+    truth_mismatch,   // the oracle contradicts the family's ground truth (family or oracle bug)
+    invalid_mesh,     // the generated mesh breaks the families' contract: overlapping cells
+    image,            // a correct order of convex cells whose image is not the oracle's
+    sorter_error,     // the user's sorter failed (exit status, missing or malformed order)
+    error,            // an exception (invalid generated mesh, a sorter's bad order, ...)
+    crash,            // the campaign died during the case (recorded on --resume)
 };
 inline constexpr int kFailureKinds = 11;
 const char* to_string(FailureKind k);
 FailureKind parse_failure_kind(const std::string& s);
 
 struct CaseTimes {
-    double generate = 0, topology = 0, sort = 0, oracle_build = 0, trace = 0, check = 0,
-           render = 0, shrink = 0;
-    double total() const { return generate + topology + sort + oracle_build + trace + check + render + shrink; }
+    double generate = 0, topology = 0, sort = 0, oracle_build = 0, trace = 0, check = 0, render = 0,
+           shrink = 0;
+    double total() const {
+        return generate + topology + sort + oracle_build + trace + check + render + shrink;
+    }
     CaseTimes& operator+=(const CaseTimes& o);
 };
 
 struct CaseCheck {
     Outcome outcome = Outcome::pass;
     FailureKind kind = FailureKind::none;
-    std::string message;  // one line: what failed (or why the view is cyclic)
+    std::string message; // one line: what failed (or why the view is cyclic)
     int64_t cells = 0;
     int64_t covered_pixels = 0, violating_pixels = 0;
-    int first_i = -1, first_j = -1;  // the first violating pixel
+    int first_i = -1, first_j = -1; // the first violating pixel
     bool reported_cyclic = false, oracle_cyclic = false;
     int cycles = 0, cycles_verified = 0;
     int64_t broken = 0;
@@ -63,8 +65,8 @@ struct CaseCheck {
     double image_max_abs = 0;
     int64_t image_differing = 0;
     uint64_t rays = 0;
-    uint64_t overlapping_pairs = 0;  // oracle: exactly overlapping segments (cells overlap)
-    std::vector<int32_t> order;  // the order checked (empty when none)
+    uint64_t overlapping_pairs = 0; // oracle: exactly overlapping segments (cells overlap)
+    std::vector<int32_t> order;     // the order checked (empty when none)
     CaseTimes times;
     bool failed() const { return outcome == Outcome::fail; }
 };
@@ -77,6 +79,7 @@ struct CheckOptions {
 
 // Runs the case. Never throws for vo::Error: those become FailureKind::error (sorter_error for
 // a failure the source reports). VO_CHECK failures abort (the campaign records a crash).
-CaseCheck run_check(const Mesh& mesh, const View& view, const CheckOptions& opt, OrderSource& source);
+CaseCheck run_check(const Mesh& mesh, const View& view, const CheckOptions& opt,
+                    OrderSource& source);
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

@@ -1,13 +1,13 @@
 #include "campaign/shrink.h"
 
+#include "campaign/sub_mesh.h"
+#include "core/timer.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <numeric>
-
-#include "campaign/sub_mesh.h"
-#include "core/timer.h"
 
 namespace vo::campaign {
 
@@ -24,8 +24,9 @@ Vec3 round_digits(const Vec3& v, int digits) {
 }
 
 bool same_view(const View& a, const View& b) {
-    return a.width == b.width && a.height == b.height && a.eye == b.eye && a.target == b.target && a.up == b.up &&
-           a.projection == b.projection && a.fovy_deg == b.fovy_deg && a.ortho_height == b.ortho_height;
+    return a.width == b.width && a.height == b.height && a.eye == b.eye && a.target == b.target &&
+           a.up == b.up && a.projection == b.projection && a.fovy_deg == b.fovy_deg &&
+           a.ortho_height == b.ortho_height;
 }
 
 std::vector<std::vector<int32_t>> split(const std::vector<int32_t>& cells, std::size_t parts) {
@@ -33,8 +34,9 @@ std::vector<std::vector<int32_t>> split(const std::vector<int32_t>& cells, std::
     std::size_t start = 0;
     for (std::size_t k = 0; k < parts; ++k) {
         std::size_t end = (cells.size() * (k + 1)) / parts;
-        if (end > start) chunks.emplace_back(cells.begin() + static_cast<std::ptrdiff_t>(start),
-                                             cells.begin() + static_cast<std::ptrdiff_t>(end));
+        if (end > start)
+            chunks.emplace_back(cells.begin() + static_cast<std::ptrdiff_t>(start),
+                                cells.begin() + static_cast<std::ptrdiff_t>(end));
         start = end;
     }
     return chunks;
@@ -42,15 +44,17 @@ std::vector<std::vector<int32_t>> split(const std::vector<int32_t>& cells, std::
 
 std::vector<int32_t> without(const std::vector<int32_t>& cells, const std::vector<int32_t>& chunk) {
     std::vector<int32_t> out;
-    std::set_difference(cells.begin(), cells.end(), chunk.begin(), chunk.end(), std::back_inserter(out));
+    std::set_difference(cells.begin(), cells.end(), chunk.begin(), chunk.end(),
+                        std::back_inserter(out));
     return out;
 }
 
 class Shrinker {
-public:
-    Shrinker(const Mesh& mesh, const CheckOptions& opt, const CaseCheck& check, const ShrinkTruth& truth,
-             OrderSource& source, const ShrinkOptions& so)
-        : base_(mesh), opt_(opt), kind_(check.kind), truth_(truth), source_(source), so_(so), last_(check) {}
+  public:
+    Shrinker(const Mesh& mesh, const CheckOptions& opt, const CaseCheck& check,
+             const ShrinkTruth& truth, OrderSource& source, const ShrinkOptions& so)
+        : base_(mesh), opt_(opt), kind_(check.kind), truth_(truth), source_(source), so_(so),
+          last_(check) {}
 
     ShrinkResult run(const View& view) {
         ShrinkResult res;
@@ -68,7 +72,7 @@ public:
         return res;
     }
 
-private:
+  private:
     // The claim that holds for the current view and any subset of the cells.
     TruthKind claim() const {
         if (view_changed_) return truth_.mesh_claim;
@@ -90,7 +94,9 @@ private:
         last_ = std::move(c);
         return true;
     }
-    bool cells_fail(const std::vector<int32_t>& cells) { return fails(sub_mesh(base_, cells), view_, claim()); }
+    bool cells_fail(const std::vector<int32_t>& cells) {
+        return fails(sub_mesh(base_, cells), view_, claim());
+    }
     bool view_fails(const View& v) {
         if (same_view(v, view_) || !fails(current_, v, truth_.mesh_claim)) return false;
         view_ = v, view_changed_ = true;
@@ -110,7 +116,8 @@ private:
                 }
             for (std::size_t k = 0; !reduced && gran > 2 && k < chunks.size(); ++k) {
                 std::vector<int32_t> rest = without(cells, chunks[k]);
-                if (cells_fail(rest)) cells = rest, gran = std::max<std::size_t>(gran - 1, 2), reduced = true;
+                if (cells_fail(rest))
+                    cells = rest, gran = std::max<std::size_t>(gran - 1, 2), reduced = true;
             }
             if (reduced) continue;
             if (gran >= cells.size()) break;
@@ -126,7 +133,7 @@ private:
         Camera cam(view_);
         const double p = view_.ortho_height / view_.height;
         Vec3 centre = cam.pixel_ray(last_.first_i, last_.first_j).origin;
-        double off = k % 2 == 0 ? 0.5 * p : 0.0;  // the new pixel (k / 2, k / 2) sits on the old one
+        double off = k % 2 == 0 ? 0.5 * p : 0.0; // the new pixel (k / 2, k / 2) sits on the old one
         out = view_;
         out.width = out.height = k;
         out.ortho_height = p * k;
@@ -167,7 +174,7 @@ private:
     Stopwatch clock_;
 };
 
-}  // namespace
+} // namespace
 
 View rounded_view(const View& v, int digits) {
     View r = v;
@@ -182,9 +189,10 @@ View rounded_view(const View& v, int digits) {
     return r;
 }
 
-ShrinkResult shrink_case(const Mesh& mesh, const View& view, const CheckOptions& opt, const CaseCheck& check,
-                         const ShrinkTruth& truth, OrderSource& source, const ShrinkOptions& so) {
+ShrinkResult shrink_case(const Mesh& mesh, const View& view, const CheckOptions& opt,
+                         const CaseCheck& check, const ShrinkTruth& truth, OrderSource& source,
+                         const ShrinkOptions& so) {
     return Shrinker(mesh, opt, check, truth, source, so).run(view);
 }
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

@@ -8,7 +8,8 @@ Mesh sub_mesh(const Mesh& mesh, const std::vector<int32_t>& cells) {
     std::vector<int32_t> new_id(mesh.num_points(), -1);
     for (int32_t c : cells) {
         VO_CHECK(c >= 0 && static_cast<std::size_t>(c) < mesh.num_cells());
-        for (int32_t p : mesh.cell(static_cast<std::size_t>(c))) new_id[static_cast<std::size_t>(p)] = 0;
+        for (int32_t p : mesh.cell(static_cast<std::size_t>(c)))
+            new_id[static_cast<std::size_t>(p)] = 0;
     }
     Mesh sub;
     sub.source = mesh.source;
@@ -23,10 +24,11 @@ Mesh sub_mesh(const Mesh& mesh, const std::vector<int32_t>& cells) {
     std::vector<int32_t> ids;
     for (int32_t c : cells) {
         ids.clear();
-        for (int32_t p : mesh.cell(static_cast<std::size_t>(c))) ids.push_back(new_id[static_cast<std::size_t>(p)]);
+        for (int32_t p : mesh.cell(static_cast<std::size_t>(c)))
+            ids.push_back(new_id[static_cast<std::size_t>(p)]);
         sub.add_cell(mesh.cell_types[static_cast<std::size_t>(c)], ids);
     }
     return sub;
 }
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

@@ -3,10 +3,10 @@
 // renumbering in first-use order, the kept points keep their relative order: quad faces are
 // split through their smallest point id (mesh/cell_types.h: split_quad), so the sub-mesh's cells
 // are exactly the same triangulated solids as in the original mesh.
+#include "mesh/mesh.h"
+
 #include <cstdint>
 #include <vector>
-
-#include "mesh/mesh.h"
 
 namespace vo::campaign {
 
@@ -15,4 +15,4 @@ namespace vo::campaign {
 // Exact (copies doubles).
 Mesh sub_mesh(const Mesh& mesh, const std::vector<int32_t>& cells);
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

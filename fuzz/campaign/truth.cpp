@@ -7,9 +7,12 @@ namespace vo::campaign {
 
 const char* to_string(TruthKind k) {
     switch (k) {
-    case TruthKind::acyclic: return "acyclic";
-    case TruthKind::cyclic: return "cyclic";
-    case TruthKind::unknown: break;
+    case TruthKind::acyclic:
+        return "acyclic";
+    case TruthKind::cyclic:
+        return "cyclic";
+    case TruthKind::unknown:
+        break;
     }
     return "unknown";
 }
@@ -41,7 +44,7 @@ CaseTruth sticks_truth(const Mesh& mesh, int width, int height) {
     return t;
 }
 
-}  // namespace
+} // namespace
 
 CaseTruth family_truth(const std::string& family, const std::map<std::string, std::string>&,
                        uint64_t, const Mesh& mesh, int width, int height) {
@@ -56,4 +59,4 @@ TruthKind view_claim(const CaseTruth& t, int special) {
     return t.kind == TruthKind::acyclic ? TruthKind::acyclic : TruthKind::unknown;
 }
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

@@ -4,13 +4,13 @@
 // exactly stated properties the family offers. The registry's ground-truth accessors are the
 // source; this adapter turns them into the campaign's form, so that a family that states its
 // truth is checked without any change here.
+#include "mesh/mesh.h"
+#include "view/view.h"
+
 #include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
-
-#include "mesh/mesh.h"
-#include "view/view.h"
 
 namespace vo::campaign {
 
@@ -20,8 +20,8 @@ const char* to_string(TruthKind k);
 TruthKind parse_truth_kind(const std::string& s);
 
 struct SpecialView {
-    std::string name;       // "cyclic-0", "eye-on-face-plane", ...
-    std::string guarantee;  // what holds exactly
+    std::string name;      // "cyclic-0", "eye-on-face-plane", ...
+    std::string guarantee; // what holds exactly
     View view;
     // cyclic: no image-space correct order exists from this view; acyclic: no visibility cycle
     // is visible from it; unknown: only the stated guarantee.
@@ -31,7 +31,7 @@ struct SpecialView {
 struct CaseTruth {
     TruthKind kind = TruthKind::unknown;
     std::string reason;
-    std::vector<SpecialView> views;  // cyclic views first, then the other special views
+    std::vector<SpecialView> views; // cyclic views first, then the other special views
 };
 
 // What the truth claims for one view: the special view's own claim, else acyclic for an
@@ -43,4 +43,4 @@ TruthKind view_claim(const CaseTruth& t, int special);
 CaseTruth family_truth(const std::string& family, const std::map<std::string, std::string>& params,
                        uint64_t seed, const Mesh& mesh, int width, int height);
 
-}  // namespace vo::campaign
+} // namespace vo::campaign

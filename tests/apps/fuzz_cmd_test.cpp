@@ -3,10 +3,9 @@
 #ifdef VISORDER_WITH_CAMPAIGN
 #include "tool.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <filesystem>
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::test;
@@ -14,9 +13,11 @@ using namespace vo::test;
 namespace {
 
 // Tiny cases: small meshes and images.
-std::vector<std::string> campaign(const std::string& out, int cases, std::vector<std::string> more = {}) {
-    std::vector<std::string> a = {"fuzz", "--out", out, "--cases", std::to_string(cases), "--sizes", "12,16",
-                                  "--max-cells", "320"};
+std::vector<std::string> campaign(const std::string& out, int cases,
+                                  std::vector<std::string> more = {}) {
+    std::vector<std::string> a = {
+        "fuzz",    "--out", out,           "--cases", std::to_string(cases),
+        "--sizes", "12,16", "--max-cells", "320"};
     a.insert(a.end(), more.begin(), more.end());
     return a;
 }
@@ -30,12 +31,15 @@ int count_of(const std::string& text, const std::string& what) {
 // The first reproducer folder of a campaign.
 std::string first_repro(const std::string& out) {
     std::vector<std::string> dirs;
-    for (const auto& e : std::filesystem::directory_iterator(out + "/repro")) dirs.push_back(e.path().string());
+    for (const auto& e : std::filesystem::directory_iterator(out + "/repro"))
+        dirs.push_back(e.path().string());
     std::sort(dirs.begin(), dirs.end());
     return dirs.empty() ? "" : dirs.front();
 }
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+std::string quoted(const std::string& s) {
+    return "'" + s + "'";
+}
 
 } // namespace
 
@@ -64,9 +68,10 @@ TEST(FuzzCmd, RunsACampaignWithResultsSummaryAndJunit) {
 TEST(FuzzCmd, ResumeContinuesAndRefusesConflicts) {
     std::string out = scratch("c");
     EXPECT_EXIT_CODE(run_visorder(campaign(out, 4)), 0);
-    EXPECT_EXIT_CODE(run_visorder(campaign(out, 4)), 2);  // holds a campaign already
+    EXPECT_EXIT_CODE(run_visorder(campaign(out, 4)), 2); // holds a campaign already
     EXPECT_EXIT_CODE(run_visorder({"fuzz", "--out", out, "--resume", "--seed", "3"}), 2);
-    EXPECT_EXIT_CODE(run_visorder({"fuzz", "--out", scratch("none"), "--resume", "--cases", "2"}), 2);
+    EXPECT_EXIT_CODE(run_visorder({"fuzz", "--out", scratch("none"), "--resume", "--cases", "2"}),
+                     2);
     RunResult r = run_visorder({"fuzz", "--out", out, "--resume", "--cases", "7", "--json"});
     EXPECT_EXIT_CODE(r, 0);
     EXPECT_EQ(number_at(parse_json(r), "cases"), 7);
@@ -95,9 +100,11 @@ TEST(FuzzCmd, BrokenSorterIsCaughtAndItsReproducerReplays) {
     EXPECT_GT(count_of(read_file(junit), "<failure"), 0);
     std::string dir = first_repro(out);
     ASSERT_FALSE(dir.empty());
-    for (const char* f : {"mesh.vtk", "view.json", "order.txt", "case.json", "README.txt", "regression_test.cpp.txt"})
+    for (const char* f : {"mesh.vtk", "view.json", "order.txt", "case.json", "README.txt",
+                          "regression_test.cpp.txt"})
         EXPECT_TRUE(file_exists(dir + "/" + f)) << f;
-    EXPECT_NE(read_file(dir + "/README.txt").find("visorder fuzz --replay " + dir), std::string::npos);
+    EXPECT_NE(read_file(dir + "/README.txt").find("visorder fuzz --replay " + dir),
+              std::string::npos);
     RunResult replay = run_visorder({"fuzz", "--replay", dir, "--json"});
     EXPECT_EXIT_CODE(replay, 1);
     EXPECT_TRUE(member_at(parse_json(replay), "same_failure")->as_bool()) << replay.out;
@@ -105,13 +112,17 @@ TEST(FuzzCmd, BrokenSorterIsCaughtAndItsReproducerReplays) {
 
 TEST(FuzzCmd, MpvoReproducerFailsVerifyToo) {
     std::string out = scratch("p");
-    RunResult r = run_visorder(campaign(out, 12, {"--sorter", "mpvo", "--families", "slabs", "--views", "perspective"}));
+    RunResult r = run_visorder(
+        campaign(out, 12, {"--sorter", "mpvo", "--families", "slabs", "--views", "perspective"}));
     EXPECT_EXIT_CODE(r, 1);
     std::string dir = first_repro(out);
     ASSERT_FALSE(dir.empty());
-    RunResult v = run_visorder({"verify", dir + "/mesh.vtk", "--view", dir + "/view.json", "--sorter", "mpvo", "--no-images"});
+    RunResult v = run_visorder({"verify", dir + "/mesh.vtk", "--view", dir + "/view.json",
+                                "--sorter", "mpvo", "--no-images"});
     EXPECT_EXIT_CODE(v, 1);
-    EXPECT_EXIT_CODE(run_visorder({"verify", dir + "/mesh.vtk", "--view", dir + "/view.json", "--no-images"}), 0);
+    EXPECT_EXIT_CODE(
+        run_visorder({"verify", dir + "/mesh.vtk", "--view", dir + "/view.json", "--no-images"}),
+        0);
 }
 
 TEST(FuzzCmd, OrderCmdTestsTheUsersSorter) {
@@ -121,35 +132,43 @@ TEST(FuzzCmd, OrderCmdTestsTheUsersSorter) {
     EXPECT_EXIT_CODE(ok, 0);
     EXPECT_EQ(number_at(parse_json(ok), "fail"), 0) << ok.out;
     // Their sorter reverses the order: violations, with the failing order saved.
-    const std::string reversed = bin + " sort {mesh} --view {view} --order {order}.t --allow-cycles && tac {order}.t > {order}";
+    const std::string reversed =
+        bin +
+        " sort {mesh} --view {view} --order {order}.t --allow-cycles && tac {order}.t > {order}";
     std::string out = scratch("rev");
-    RunResult bad = run_visorder(campaign(out, 6, {"--order-cmd", reversed, "--families", "slabs", "--json"}));
+    RunResult bad =
+        run_visorder(campaign(out, 6, {"--order-cmd", reversed, "--families", "slabs", "--json"}));
     EXPECT_EXIT_CODE(bad, 1);
     EXPECT_GT(number_at(parse_json(bad), "failures.violations"), 0) << bad.out;
     std::string dir = first_repro(out);
     ASSERT_FALSE(dir.empty());
     EXPECT_NE(read_file(dir + "/README.txt").find("--order order.txt"), std::string::npos);
-    EXPECT_EXIT_CODE(run_visorder({"verify", dir + "/mesh.vtk", "--view", dir + "/view.json", "--order",
-                                   dir + "/order.txt", "--no-images"}),
+    EXPECT_EXIT_CODE(run_visorder({"verify", dir + "/mesh.vtk", "--view", dir + "/view.json",
+                                   "--order", dir + "/order.txt", "--no-images"}),
                      1);
     // A program that fails, or writes nothing.
-    RunResult broken = run_visorder(campaign(scratch("f"), 2, {"--order-cmd", "echo oops >&2; exit 3 # {order}", "--json", "--no-shrink"}));
+    RunResult broken = run_visorder(
+        campaign(scratch("f"), 2,
+                 {"--order-cmd", "echo oops >&2; exit 3 # {order}", "--json", "--no-shrink"}));
     EXPECT_EXIT_CODE(broken, 1);
     EXPECT_EQ(number_at(parse_json(broken), "failures.sorter_error"), 2);
-    RunResult none = run_visorder(campaign(scratch("n"), 1, {"--order-cmd", "true {order}", "--json", "--no-shrink"}));
+    RunResult none = run_visorder(
+        campaign(scratch("n"), 1, {"--order-cmd", "true {order}", "--json", "--no-shrink"}));
     EXPECT_EQ(number_at(parse_json(none), "failures.sorter_error"), 1);
-    EXPECT_EXIT_CODE(run_visorder(campaign(scratch("x"), 1, {"--order-cmd", "mysorter {mesh} {view}"})), 2);
+    EXPECT_EXIT_CODE(
+        run_visorder(campaign(scratch("x"), 1, {"--order-cmd", "mysorter {mesh} {view}"})), 2);
 }
 
 TEST(FuzzCmd, BadUsage) {
-    EXPECT_EXIT_CODE(run_visorder({"fuzz", "--cases", "2"}), 2);  // no --out
-    for (std::vector<std::string> extra : std::vector<std::vector<std::string>>{{"--shard", "2/2"},
-                                                                                {"--families", "nope"},
-                                                                                {"--sizes", "0"},
-                                                                                {"--sorter", "bogus"},
-                                                                                {"--views", "sideways"},
-                                                                                {"--max-cells", "0"},
-                                                                                {"--sorter", "mpvo", "--order-cmd", "a {order}"}}) {
+    EXPECT_EXIT_CODE(run_visorder({"fuzz", "--cases", "2"}), 2); // no --out
+    for (std::vector<std::string> extra :
+         std::vector<std::vector<std::string>>{{"--shard", "2/2"},
+                                               {"--families", "nope"},
+                                               {"--sizes", "0"},
+                                               {"--sorter", "bogus"},
+                                               {"--views", "sideways"},
+                                               {"--max-cells", "0"},
+                                               {"--sorter", "mpvo", "--order-cmd", "a {order}"}}) {
         SCOPED_TRACE(extra[0]);
         EXPECT_EXIT_CODE(run_visorder(campaign(scratch("b"), 1, extra)), 2);
     }

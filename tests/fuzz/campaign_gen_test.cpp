@@ -1,16 +1,15 @@
 // Campaign cases: deterministic from (config, index), within the budget, every family and view
 // kind drawn; exact lattice views; the campaign definition's JSON and option parsing.
 #ifdef VISORDER_WITH_CAMPAIGN
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <set>
-
 #include "campaign/case_gen.h"
 #include "campaign/config.h"
 #include "campaign_test_util.h"
 #include "core/error.h"
 #include "families/registry.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <set>
 
 using namespace vo;
 using namespace vo::campaign;
@@ -18,11 +17,12 @@ using namespace vo::campaign;
 namespace {
 
 bool same_view(const View& a, const View& b) {
-    return a.width == b.width && a.height == b.height && a.eye == b.eye && a.target == b.target && a.up == b.up &&
-           a.projection == b.projection && a.fovy_deg == b.fovy_deg && a.ortho_height == b.ortho_height;
+    return a.width == b.width && a.height == b.height && a.eye == b.eye && a.target == b.target &&
+           a.up == b.up && a.projection == b.projection && a.fovy_deg == b.fovy_deg &&
+           a.ortho_height == b.ortho_height;
 }
 
-}  // namespace
+} // namespace
 
 TEST(CampaignGen, CasesAreAPureFunctionOfSeedAndIndex) {
     CampaignConfig c = test::tiny_config();
@@ -39,7 +39,8 @@ TEST(CampaignGen, CasesAreAPureFunctionOfSeedAndIndex) {
     // Another seed gives other cases.
     CampaignConfig d = test::tiny_config(8);
     int differ = 0;
-    for (int64_t k = 0; k < 6; ++k) differ += generate_case(c, k).mesh.points != generate_case(d, k).mesh.points;
+    for (int64_t k = 0; k < 6; ++k)
+        differ += generate_case(c, k).mesh.points != generate_case(d, k).mesh.points;
     EXPECT_GE(differ, 4);
 }
 
@@ -53,13 +54,14 @@ TEST(CampaignGen, CoversEveryFamilyAndViewKindWithinTheBudget) {
         EXPECT_LE(static_cast<int64_t>(g.mesh.num_cells()), c.max_cells) << k;
         EXPECT_GE(g.spec.cell_budget, c.min_cells);
         g.mesh.validate();
-        Camera cam(g.view);  // a valid view
+        Camera cam(g.view); // a valid view
         families.insert(g.spec.family);
         views.insert(g.view_name.substr(0, g.view_name.find(':')));
         if (g.spec.view.kind != ViewKind::lattice && g.special < 0) sides.insert(g.view.width);
     }
     EXPECT_EQ(families.size(), families::registry().size());
-    for (const char* v : {"perspective", "orthographic", "inside", "box-point", "lattice"}) EXPECT_TRUE(views.count(v)) << v;
+    for (const char* v : {"perspective", "orthographic", "inside", "box-point", "lattice"})
+        EXPECT_TRUE(views.count(v)) << v;
     EXPECT_EQ(sides, (std::set<int>{12, 16, 24}));
 }
 
@@ -70,7 +72,7 @@ TEST(CampaignGen, RestrictedFamiliesAndViewKinds) {
     for (int64_t k = 0; k < 5; ++k) {
         GeneratedCase g = generate_case(c, k);
         EXPECT_EQ(g.spec.family, "sticks");
-        EXPECT_GE(g.special, 0);  // sticks offers special views along its cycle's axis
+        EXPECT_GE(g.special, 0); // sticks offers special views along its cycle's axis
         EXPECT_EQ(g.view_name.rfind("special:", 0), 0u) << g.view_name;
     }
 }
@@ -125,7 +127,7 @@ TEST(CampaignConfig, JsonRoundTripAndSameCases) {
     EXPECT_TRUE(d.same_cases(c));
     EXPECT_EQ(d.shard, 1);
     d.shard = 0;
-    EXPECT_TRUE(d.same_cases(c));  // shards of one campaign
+    EXPECT_TRUE(d.same_cases(c)); // shards of one campaign
     d.seed = 1;
     EXPECT_FALSE(d.same_cases(c));
     EXPECT_THROW(config_from_json(Json::parse("{\"seed\": 3}", "t"), "t"), InputError);
@@ -136,9 +138,11 @@ TEST(CampaignConfig, BadOptionsAreUsageErrors) {
     parse_shard("2/5", "s", k, n);
     EXPECT_EQ(k, 2);
     EXPECT_EQ(n, 5);
-    for (const char* bad : {"5/5", "-1/2", "1", "a/b", "1/0", "1/2x"}) EXPECT_THROW(parse_shard(bad, "s", k, n), UsageError) << bad;
+    for (const char* bad : {"5/5", "-1/2", "1", "a/b", "1/0", "1/2x"})
+        EXPECT_THROW(parse_shard(bad, "s", k, n), UsageError) << bad;
     EXPECT_EQ(parse_sizes("16,32", "z"), (std::vector<int>{16, 32}));
-    for (const char* bad : {"", "16,,32", "0", "5000", "x"}) EXPECT_THROW(parse_sizes(bad, "z"), UsageError) << bad;
+    for (const char* bad : {"", "16,,32", "0", "5000", "x"})
+        EXPECT_THROW(parse_sizes(bad, "z"), UsageError) << bad;
     EXPECT_THROW(parse_view_kind("sideways"), UsageError);
     CampaignConfig c;
     c.families = {"no-such-family"};

@@ -2,10 +2,6 @@
 // real sorter and the unbroken reimplementation pass the same cases: the campaign's checks can
 // fail, and fail for the mutation.
 #ifdef VISORDER_WITH_CAMPAIGN
-#include <gtest/gtest.h>
-
-#include <map>
-
 #include "campaign/campaign.h"
 #include "campaign/case_gen.h"
 #include "campaign/files.h"
@@ -13,6 +9,9 @@
 #include "campaign/repro.h"
 #include "campaign/run_case.h"
 #include "campaign_test_util.h"
+
+#include <gtest/gtest.h>
+#include <map>
 
 using namespace vo;
 using namespace vo::campaign;
@@ -22,7 +21,7 @@ namespace {
 struct Tally {
     int cases = 0, failures = 0;
     std::map<std::string, int> kinds;
-    std::string first;  // the first failure, for messages
+    std::string first; // the first failure, for messages
 };
 
 // Cases 0..n-1 of `c`, each checked with `sorter` (no reproducers: verdicts only).
@@ -33,12 +32,13 @@ Tally short_campaign(const CampaignConfig& c, const std::string& sorter, int n) 
         GeneratedCase g = generate_case(c, k);
         if (!g.skip.empty()) continue;
         ++t.cases;
-        CaseCheck r = run_check(g.mesh, g.view, {c.images, view_claim(g.truth, g.special)}, *source);
+        CaseCheck r =
+            run_check(g.mesh, g.view, {c.images, view_claim(g.truth, g.special)}, *source);
         if (!r.failed()) continue;
         ++t.failures, ++t.kinds[to_string(r.kind)];
         if (t.first.empty())
-            t.first = "case " + std::to_string(k) + " " + g.spec.family + " " + g.view_name + ": " + to_string(r.kind) +
-                      ": " + r.message;
+            t.first = "case " + std::to_string(k) + " " + g.spec.family + " " + g.view_name + ": " +
+                      to_string(r.kind) + ": " + r.message;
     }
     return t;
 }
@@ -50,7 +50,9 @@ std::string kinds_text(const Tally& t) {
 }
 
 // Every family, every view kind.
-CampaignConfig mixed() { return test::tiny_config(21); }
+CampaignConfig mixed() {
+    return test::tiny_config(21);
+}
 
 // Exact lattice views of the spheres (dyadic coordinates): pixel centres on edges and vertices.
 CampaignConfig lattice_spheres() {
@@ -63,7 +65,7 @@ CampaignConfig lattice_spheres() {
 
 constexpr int kCases = 40;
 
-}  // namespace
+} // namespace
 
 TEST(CampaignMutants, TheRealSorterAndTheControlPass) {
     for (const char* s : {"sxmpvo", "mutant-none"}) {
@@ -104,7 +106,8 @@ TEST(CampaignMutants, ReproducersOfAMutantReplay) {
     o.out_dir = test::scratch_dir() + "/m";
     o.cases = 12;
     o.shrink_options.max_tests = 60;
-    CampaignResult r = run_campaign(c, o, [](unsigned) { return make_sorter_source("mutant-arrows"); });
+    CampaignResult r =
+        run_campaign(c, o, [](unsigned) { return make_sorter_source("mutant-arrows"); });
     ASSERT_GT(r.summary.fail, 0);
     auto source = make_sorter_source("mutant-arrows");
     for (const CaseRecord& rec : r.records) {
@@ -114,7 +117,9 @@ TEST(CampaignMutants, ReproducersOfAMutantReplay) {
         EXPECT_EQ(rp.info.kind, rec.kind);
         EXPECT_LE(rp.mesh.num_cells(), static_cast<std::size_t>(rec.cells));
         EXPECT_EQ(static_cast<int64_t>(rp.mesh.num_cells()), rec.repro_cells);
-        EXPECT_EQ(run_check(rp.mesh, rp.view, {rp.info.images, rp.info.claim}, *source).kind, rec.kind) << rec.repro;
+        EXPECT_EQ(run_check(rp.mesh, rp.view, {rp.info.images, rp.info.claim}, *source).kind,
+                  rec.kind)
+            << rec.repro;
         EXPECT_TRUE(file_exists(rec.repro + "/README.txt"));
     }
 }

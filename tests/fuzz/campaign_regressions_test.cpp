@@ -3,8 +3,6 @@
 // fuzz/families (the campaign's owner does not fix them): each test states the expected,
 // correct behaviour.
 #ifdef VISORDER_WITH_CAMPAIGN
-#include <gtest/gtest.h>
-
 #include "families/registry.h"
 #include "mesh/topology.h"
 #include "oracle/oracle.h"
@@ -13,12 +11,15 @@
 #include "render/renderer.h"
 #include "sort/sorter.h"
 
+#include <gtest/gtest.h>
+
 using namespace vo;
 
 namespace {
 
 TransferFunction tf() {
-    return TransferFunction({{0, 0.1, 0.3, 1.0, 2.0}, {0.5, 0.2, 1.0, 0.3, 4.0}, {1, 1.0, 0.2, 0.1, 3.0}}, "test");
+    return TransferFunction(
+        {{0, 0.1, 0.3, 1.0, 2.0}, {0.5, 0.2, 1.0, 0.3, 4.0}, {1, 1.0, 0.2, 0.1, 3.0}}, "test");
 }
 
 // The renderer's image in an image-space correct order against the oracle's.
@@ -35,7 +36,7 @@ ImageError render_against_oracle(const Mesh& m, const View& v, PixelLists* lists
     return e;
 }
 
-}  // namespace
+} // namespace
 
 // Campaign case 117 (spheres, exact lattice view): the pixel ray of (12, 22) runs along -z in
 // the plane y = -1/4 of the tetrahedron's face {0, 1, 2}: it only grazes the cell (SPEC §2: no
@@ -50,7 +51,8 @@ TEST(FuzzRegression, RayInAFacePlaneDoesNotCoverTheCell) {
         {0x1.778ep+1, -0x1p-2, -0x1.5378p+0},
         {0x1.73a335c078p+1, -0x1.894c0c5p-2, -0x1.5378p+0},
     };
-    m.point_scalars = {0x1.1685c33fef35ap-2, 0x1.fb8ba88b61c6dp-1, 0x1.eac2934b389fcp-1, 0x1.f7d03167217fdp-1};
+    m.point_scalars = {0x1.1685c33fef35ap-2, 0x1.fb8ba88b61c6dp-1, 0x1.eac2934b389fcp-1,
+                       0x1.f7d03167217fdp-1};
     m.scalar_name = "scalar";
     m.add_cell(CellType::tetra, {1, 2, 3, 0});
     View v;
@@ -59,11 +61,12 @@ TEST(FuzzRegression, RayInAFacePlaneDoesNotCoverTheCell) {
     v.up = {0x0p+0, 0x1p+0, 0x0p+0};
     v.projection = Projection::orthographic, v.ortho_height = 0x1p+4;
     Ray r = Camera(v).pixel_ray(12, 22);
-    ASSERT_EQ(r.origin.y, -0.25);  // exactly in the face's plane
+    ASSERT_EQ(r.origin.y, -0.25); // exactly in the face's plane
     PixelLists lists;
     ImageError e = render_against_oracle(m, v, &lists);
     EXPECT_TRUE(lists.pixel(12, 22).empty());
-    EXPECT_EQ(e.differing, 0) << "first differing pixel (" << e.first_i << ", " << e.first_j << "), max " << e.max_abs;
+    EXPECT_EQ(e.differing, 0) << "first differing pixel (" << e.first_i << ", " << e.first_j
+                              << "), max " << e.max_abs;
 }
 
 // Campaign case 32 (spheres, eye inside a cell): the eye lies inside a hexahedron, whose pixel
@@ -76,13 +79,18 @@ TEST(FuzzRegression, RayInAFacePlaneDoesNotCoverTheCell) {
 TEST(FuzzRegression, EyeInsideAHexahedronMatchesTheOracle) {
     Mesh m;
     m.points = {
-        {0x1.089b1d992fp+4, 0x1.f76cbd8ddp+0, 0x1.0b8cp-1}, {0x1.ddf54p+3, 0x1.af2015d52p+0, 0x1.0b8cp-1},
-        {0x1.061525058fp+4, 0x1.1274fbffdp+0, 0x1.c5c6p+0}, {0x1.ec7d4p+3, 0x1.cb8c80524p-1, 0x1.c5c6p+0},
-        {0x1.09ed56b7d2p+4, 0x1.37a7a4eebp+1, 0x1.5aa8p-1}, {0x1.d6598p+3, 0x1.0c46737fep+1, 0x1.5aa8p-1},
-        {0x1.06e62c6d12p+4, 0x1.5c8c61996p+0, 0x1.16aap+1}, {0x1.e7c98p+3, 0x1.26ede697cp+0, 0x1.16aap+1},
+        {0x1.089b1d992fp+4, 0x1.f76cbd8ddp+0, 0x1.0b8cp-1},
+        {0x1.ddf54p+3, 0x1.af2015d52p+0, 0x1.0b8cp-1},
+        {0x1.061525058fp+4, 0x1.1274fbffdp+0, 0x1.c5c6p+0},
+        {0x1.ec7d4p+3, 0x1.cb8c80524p-1, 0x1.c5c6p+0},
+        {0x1.09ed56b7d2p+4, 0x1.37a7a4eebp+1, 0x1.5aa8p-1},
+        {0x1.d6598p+3, 0x1.0c46737fep+1, 0x1.5aa8p-1},
+        {0x1.06e62c6d12p+4, 0x1.5c8c61996p+0, 0x1.16aap+1},
+        {0x1.e7c98p+3, 0x1.26ede697cp+0, 0x1.16aap+1},
     };
-    m.point_scalars = {0x1.4901a0fec29b8p-1, 0x1.80a5c8cebd13cp-2, 0x1.9f928fc358509p-2, 0x1.a38658abbcd32p-1,
-                       0x1.b6e88fe150328p-2, 0x1.c3626351da9e6p-2, 0x1.35f01bb645956p-1, 0x1.ba0dceba34d68p-1};
+    m.point_scalars = {0x1.4901a0fec29b8p-1, 0x1.80a5c8cebd13cp-2, 0x1.9f928fc358509p-2,
+                       0x1.a38658abbcd32p-1, 0x1.b6e88fe150328p-2, 0x1.c3626351da9e6p-2,
+                       0x1.35f01bb645956p-1, 0x1.ba0dceba34d68p-1};
     m.scalar_name = "scalar";
     m.add_cell(CellType::hexahedron, {0, 1, 3, 2, 4, 5, 7, 6});
     View v;
@@ -94,7 +102,7 @@ TEST(FuzzRegression, EyeInsideAHexahedronMatchesTheOracle) {
     PixelLists lists;
     ImageError e = render_against_oracle(m, v, &lists);
     ASSERT_EQ(lists.pixel(0, 0).size(), 1u);
-    EXPECT_EQ(lists.pixel(0, 0)[0].t_in, 0.0);  // the segment starts at the eye
+    EXPECT_EQ(lists.pixel(0, 0)[0].t_in, 0.0); // the segment starts at the eye
     EXPECT_EQ(e.differing, 0) << "max " << e.max_abs;
 }
 
@@ -105,8 +113,15 @@ TEST(FuzzRegression, EyeInsideAHexahedronMatchesTheOracle) {
 // contract (registry.h: no two cells overlap). Shrunk: two tetrahedra, one pixel.
 TEST(FuzzRegression, TouchingJitteredRotatedSlabsDoNotOverlap) {
     Mesh m = families::generate("slabs",
-                                {{"gap-width", "0"}, {"gaps", "1"}, {"jitter", "0.07644"}, {"nx", "2"}, {"ny", "3"},
-                                 {"nz", "5"}, {"rx", "-296.6"}, {"ry", "165.1"}, {"rz", "-116.8"}},
+                                {{"gap-width", "0"},
+                                 {"gaps", "1"},
+                                 {"jitter", "0.07644"},
+                                 {"nx", "2"},
+                                 {"ny", "3"},
+                                 {"nz", "5"},
+                                 {"rx", "-296.6"},
+                                 {"ry", "165.1"},
+                                 {"rz", "-116.8"}},
                                 833744);
     View v;
     v.width = 1, v.height = 1;
@@ -115,7 +130,7 @@ TEST(FuzzRegression, TouchingJitteredRotatedSlabsDoNotOverlap) {
     Topology topo(m);
     Oracle oracle(m, topo);
     PixelLists lists = oracle.trace(Camera(v), 1);
-    EXPECT_GE(lists.pixel(0, 0).size(), 2u);  // the ray crosses both slabs
+    EXPECT_GE(lists.pixel(0, 0).size(), 2u); // the ray crosses both slabs
     EXPECT_EQ(lists.stats.overlapping_pairs, 0u);
 }
 

@@ -1,15 +1,14 @@
 // Campaign results: JSON lines that read back, a results file cut by a kill, resume (nothing
 // finished is lost or run twice), shards merged into the unsharded campaign, the summary.
 #ifdef VISORDER_WITH_CAMPAIGN
-#include <gtest/gtest.h>
-
-#include <fstream>
-
 #include "campaign/campaign.h"
 #include "campaign/files.h"
 #include "campaign/results.h"
 #include "campaign_test_util.h"
 #include "core/error.h"
+
+#include <fstream>
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::campaign;
@@ -34,23 +33,27 @@ std::vector<int64_t> indices(const std::vector<CaseRecord>& rs) {
     return v;
 }
 
-}  // namespace
+} // namespace
 
 TEST(CampaignResults, RecordLinesReadBack) {
     CaseRecord r;
-    r.index = 41, r.family = "slabs", r.params = {{"nx", "3"}, {"rx", "12.5"}}, r.family_seed = 18446744073709551615ull;
+    r.index = 41, r.family = "slabs", r.params = {{"nx", "3"}, {"rx", "12.5"}},
+    r.family_seed = 18446744073709551615ull;
     r.cell_budget = 99, r.view_name = "special:ring-axis-0";
     r.view.width = 17, r.view.projection = Projection::orthographic, r.view.ortho_height = 0.1;
     r.view.up = {0, 1, 0};
-    r.outcome = Outcome::fail, r.kind = FailureKind::cycle_missed, r.message = "a \"quoted\" message";
-    r.cells = 80, r.covered_pixels = 70, r.violating_pixels = 3, r.oracle_cyclic = true, r.claim = TruthKind::acyclic;
+    r.outcome = Outcome::fail, r.kind = FailureKind::cycle_missed,
+    r.message = "a \"quoted\" message";
+    r.cells = 80, r.covered_pixels = 70, r.violating_pixels = 3, r.oracle_cyclic = true,
+    r.claim = TruthKind::acyclic;
     r.cycles = 2, r.cycles_verified = 1, r.images = true, r.image_max_abs = 0.25, r.rays = 289;
-    r.times.trace = 0.5, r.times.shrink = 1.5, r.seconds = 2.25, r.repro = "out/repro/case-41", r.repro_cells = 4;
+    r.times.trace = 0.5, r.times.shrink = 1.5, r.seconds = 2.25, r.repro = "out/repro/case-41",
+    r.repro_cells = 4;
     std::string line = record_line(r);
     EXPECT_EQ(line.find('\n'), std::string::npos);
     CaseRecord b = record_from_json(Json::parse(line, "t"), "t");
     EXPECT_EQ(record_line(b), line);
-    EXPECT_EQ(b.family_seed, r.family_seed);  // 64 bits survive (as text)
+    EXPECT_EQ(b.family_seed, r.family_seed); // 64 bits survive (as text)
     EXPECT_EQ(b.kind, FailureKind::cycle_missed);
     CaseRecord crash = record_from_json(Json::parse(crash_line(7, "SIGSEGV"), "t"), "t");
     EXPECT_EQ(crash.index, 7);
@@ -64,8 +67,8 @@ TEST(CampaignResults, AFileCutByAKillReadsUpToItsLastWholeLine) {
     a.index = 0, a.family = "sticks", a.outcome = Outcome::skip;
     b.index = 1, b.family = "slabs", b.view_name = "perspective", b.view.up = {0, 1, 0};
     std::string lb = record_line(b);
-    write_text_atomic(path, start_line(0) + "\n" + record_line(a) + "\n" + start_line(1) + "\n" + start_line(2) + "\n" +
-                                lb.substr(0, lb.size() / 2));
+    write_text_atomic(path, start_line(0) + "\n" + record_line(a) + "\n" + start_line(1) + "\n" +
+                                start_line(2) + "\n" + lb.substr(0, lb.size() / 2));
     ResultsFile f = read_results(path);
     EXPECT_EQ(indices(f.records), (std::vector<int64_t>{0}));
     EXPECT_EQ(f.unfinished, (std::vector<int64_t>{1, 2}));
@@ -77,13 +80,15 @@ TEST(CampaignRun, WritesEveryCaseAndResumesWhereItStopped) {
     const std::string dir = test::scratch_dir() + "/c";
     CampaignConfig c = test::tiny_config();
     int calls = 0;
-    CampaignResult r1 = run_campaign(c, options(dir, 6), sxmpvo(), [&](const CampaignProgress&) { ++calls; });
+    CampaignResult r1 =
+        run_campaign(c, options(dir, 6), sxmpvo(), [&](const CampaignProgress&) { ++calls; });
     EXPECT_GT(calls, 0);
     EXPECT_EQ(r1.ran, 6);
     EXPECT_EQ(indices(r1.records), (std::vector<int64_t>{0, 1, 2, 3, 4, 5}));
     EXPECT_EQ(r1.summary.cases, 6);
     EXPECT_EQ(r1.summary.fail, 0);
-    for (const char* f : {"campaign.json", "results.jsonl", "runs.jsonl", "summary.json", "summary.txt"})
+    for (const char* f :
+         {"campaign.json", "results.jsonl", "runs.jsonl", "summary.json", "summary.txt"})
         EXPECT_TRUE(file_exists(dir + "/" + f)) << f;
     // The same folder again without resume is refused; resume continues with 6..9.
     EXPECT_THROW(run_campaign(c, options(dir, 10), sxmpvo()), UsageError);
@@ -156,7 +161,8 @@ TEST(CampaignSummary, CountsPerFamilyOutcomeAndKind) {
     rs[0].family = "a", rs[0].outcome = Outcome::pass, rs[0].cells = 5, rs[0].view_name = "lattice";
     rs[1].family = "a", rs[1].outcome = Outcome::fail, rs[1].kind = FailureKind::violations;
     rs[2].family = "b", rs[2].outcome = Outcome::cyclic, rs[2].view_name = "special:ring";
-    rs[3].family = "b", rs[3].outcome = Outcome::fail, rs[3].kind = FailureKind::violations, rs[3].rays = 10;
+    rs[3].family = "b", rs[3].outcome = Outcome::fail, rs[3].kind = FailureKind::violations,
+    rs[3].rays = 10;
     Summary s = summarize(rs);
     EXPECT_EQ(s.cases, 4);
     EXPECT_EQ(s.pass, 1);

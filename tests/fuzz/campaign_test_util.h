@@ -1,13 +1,12 @@
 #pragma once
 // Helpers of the campaign tests (tests/fuzz/campaign_*_test.cpp): a scratch folder per test and
 // tiny campaign configurations that run in a fraction of a second (also under ASan).
-#include <gtest/gtest.h>
+#include "campaign/config.h"
 
 #include <filesystem>
+#include <gtest/gtest.h>
 #include <string>
 #include <unistd.h>
-
-#include "campaign/config.h"
 
 namespace vo::campaign::test {
 
@@ -15,7 +14,8 @@ namespace vo::campaign::test {
 inline std::string scratch_dir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = std::string(info->test_suite_name()) + "." + info->name();
-    auto dir = std::filesystem::temp_directory_path() / ("visorder_campaign_" + std::to_string(::getpid())) / name;
+    auto dir = std::filesystem::temp_directory_path() /
+               ("visorder_campaign_" + std::to_string(::getpid())) / name;
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir.string();
@@ -27,8 +27,8 @@ inline CampaignConfig tiny_config(uint64_t seed = 7) {
     c.seed = seed;
     c.sizes = {12, 16, 24};
     c.min_cells = 10;
-    c.max_cells = 320;  // helix needs about 290 cells at its default turns
+    c.max_cells = 320; // helix needs about 290 cells at its default turns
     return c;
 }
 
-}  // namespace vo::campaign::test
+} // namespace vo::campaign::test
