@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <new>
+#include <optional>
 
 namespace vo::campaign {
 
@@ -94,7 +95,13 @@ void run_steps(const Mesh& mesh, const View& view, const CheckOptions& opt, Orde
                CaseCheck& r) {
     Stopwatch clock;
     Camera cam(view, "case view");
-    Topology topo(mesh);
+    std::optional<Topology> built;
+    try {
+        built.emplace(mesh);
+    } catch (const InputError& e) {
+        return fail(r, FailureKind::invalid_mesh, std::string("the mesh is invalid: ") + e.what());
+    }
+    const Topology& topo = *built;
     r.times.topology = clock.lap();
     OrderOutcome oo = source.order(topo, view, cam);
     r.times.sort = clock.lap();

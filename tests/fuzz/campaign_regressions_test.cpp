@@ -1,7 +1,7 @@
 // Regressions found by `visorder fuzz` campaigns (seed 1, docs/fuzz-campaigns.md "Findings"),
-// with the shrunk reproducers as literal data. These fail until the bugs are fixed in lib/ or
-// fuzz/families (the campaign's owner does not fix them): each test states the expected,
-// correct behaviour.
+// with the shrunk reproducers as literal data (or the family's literal parameters when the bug is
+// in the generator). Each test states the correct behaviour; those of open bugs fail until the
+// bug is fixed in lib/ or fuzz/families (not by the campaign's owner).
 #ifdef VISORDER_WITH_CAMPAIGN
 #include "families/registry.h"
 #include "mesh/topology.h"
@@ -75,7 +75,8 @@ TEST(FuzzRegression, RayInAFacePlaneDoesNotCoverTheCell) {
 // t, and the two triangles of a split quad share a plane, so it may extrapolate the scalar from
 // the wrong triangle: the colour differs (max 0.035 here; up to 0.17 in other cases). With a
 // scalar linear in position the two images agree bit for bit, and every such case the campaign
-// found has a hexahedron, wedge or pyramid around the eye (none with tetrahedra).
+// found has a hexahedron, wedge or pyramid around the eye (none with tetrahedra). Fixed on main
+// by 387bb3a (the renderer takes the entry triangle the reversed ray crosses, as the oracle).
 TEST(FuzzRegression, EyeInsideAHexahedronMatchesTheOracle) {
     Mesh m;
     m.points = {
@@ -132,6 +133,25 @@ TEST(FuzzRegression, TouchingJitteredRotatedSlabsDoNotOverlap) {
     PixelLists lists = oracle.trace(Camera(v), 1);
     EXPECT_GE(lists.pixel(0, 0).size(), 2u); // the ray crosses both slabs
     EXPECT_EQ(lists.stats.overlapping_pairs, 0u);
+}
+
+// Campaign seed 2, cases 1761 and 2954: helix meshes the generator accepts but Topology rejects
+// ("cell 0 and cell 3 share face (0 1 13) but lie on the same side of it"), against the
+// families' contract (registry.h: every generated mesh is valid). Both need a coarse cross-section
+// (ring 2 or 3) and either a very long pitch or a thick tube near the axis.
+TEST(FuzzRegression, HelixParametersTheGeneratorAcceptsGiveValidMeshes) {
+    const std::vector<std::map<std::string, std::string>> cases = {
+        {{"ring", "2"}, {"pitch", "827300"}},
+        {{"cells", "793"},
+         {"outer-radius", "11.59"},
+         {"pitch", "7.328"},
+         {"tube-radius", "1.846"},
+         {"turns", "2.531"}},
+    };
+    for (const auto& params : cases) {
+        Mesh m = families::generate("helix", params, 0);
+        EXPECT_NO_THROW(Topology topo(m)) << params.begin()->first << " " << params.begin()->second;
+    }
 }
 
 #endif
