@@ -31,7 +31,8 @@ enum class FailureKind : uint8_t {
     cycle_unverified, // a reported cycle whose evidence does not re-check exactly
     false_cycle,      // a cycle reported where the ground truth says there is none
     truth_mismatch,   // the oracle contradicts the family's ground truth (family or oracle bug)
-    invalid_mesh,     // the generated mesh breaks the families' contract: overlapping cells
+    invalid_mesh,     // the mesh breaks the families' contract: Topology rejects it, or cells
+                      // overlap (the oracle finds overlapping segments)
     image,            // a correct order of convex cells whose image is not the oracle's
     sorter_error,     // the user's sorter failed (exit status, missing or malformed order)
     error,            // an exception (invalid generated mesh, a sorter's bad order, ...)
