@@ -7,6 +7,7 @@
 #include "campaign_test_util.h"
 #include "core/error.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <gtest/gtest.h>
 
@@ -110,6 +111,63 @@ TEST(CampaignRun, WritesEveryCaseAndResumesWhereItStopped) {
     RunOptions fresh = options(test::scratch_dir() + "/none", 3);
     fresh.resume = true;
     EXPECT_THROW(run_campaign(c, fresh, sxmpvo()), UsageError);
+}
+
+// A worker that died of a signal left a crash record (the handler writes it): on resume the case
+// is a crash failure with an unshrunk reproducer, and it is not run again.
+TEST(CampaignRun, ACrashRecordBecomesAFailureWithAReproducer) {
+    const std::string dir = test::scratch_dir() + "/c";
+    CampaignConfig c = test::tiny_config();
+    run_campaign(c, options(dir, 2), sxmpvo());
+    AppendLog log(dir + "/results.jsonl");
+    log.append(start_line(2));
+    log.append(crash_line(2, "SIGABRT"));
+    RunOptions ro = options(dir, 4);
+    ro.resume = true;
+    CampaignResult r = run_campaign(load_config(dir), ro, sxmpvo());
+    EXPECT_EQ(r.recovered_crashes, 1);
+    EXPECT_EQ(r.ran, 1); // case 3 only
+    ASSERT_EQ(r.records.size(), 4u);
+    const CaseRecord& crash = r.records[2];
+    EXPECT_EQ(crash.kind, FailureKind::crash);
+    EXPECT_NE(crash.message.find("SIGABRT"), std::string::npos);
+    EXPECT_FALSE(crash.family.empty());
+    EXPECT_TRUE(file_exists(crash.repro + "/mesh.vtk")) << crash.repro;
+    EXPECT_EQ(r.summary.failures.at("crash"), 1);
+    // Read back, the crash record keeps its reproducer: nothing is recovered twice.
+    ro.cases = 4;
+    EXPECT_EQ(run_campaign(load_config(dir), ro, sxmpvo()).recovered_crashes, 0);
+}
+
+// A source that aborts on case 1, as a failed VO_CHECK would.
+class AbortingSource : public OrderSource {
+  public:
+    std::string label() const override { return "aborting"; }
+    bool reports_cycles() const override { return false; }
+    std::string verify_option() const override { return ""; }
+    OrderOutcome order(const Topology& topo, const View& view, const Camera& cam) override {
+        if (++calls_ == 2) std::abort();
+        return inner_->order(topo, view, cam);
+    }
+
+  private:
+    std::unique_ptr<OrderSource> inner_ = make_sorter_source("sxmpvo");
+    int calls_ = 0;
+};
+
+TEST(CampaignRunDeathTest, TheCrashHandlerRecordsTheCaseThatCrashed) {
+    const std::string dir = test::scratch_dir() + "/c";
+    RunOptions o = options(dir, 4);
+    o.workers = 1;
+    EXPECT_DEATH(run_campaign(test::tiny_config(), o,
+                              [](unsigned) { return std::make_unique<AbortingSource>(); }),
+                 "");
+    ResultsFile f = read_results(dir + "/results.jsonl");
+    ASSERT_EQ(f.records.size(), 2u);
+    EXPECT_EQ(f.records[0].kind, FailureKind::none);
+    EXPECT_EQ(f.records[1].index, 1);
+    EXPECT_EQ(f.records[1].kind, FailureKind::crash);
+    EXPECT_NE(f.records[1].message.find("SIGABRT"), std::string::npos);
 }
 
 TEST(CampaignRun, ShardsMergeIntoTheWholeCampaign) {
