@@ -247,6 +247,108 @@ CaseRecord run_case(const CampaignConfig& config, int64_t index, OrderSource& so
     return r;
 }
 
+namespace {
+
+// The worker threads of one run: each takes indices from the queue, runs the case, appends its
+// start line and its record to the log; the calling thread reports progress until all are done.
+class WorkerPool {
+  public:
+    WorkerPool(const CampaignConfig& c, const RunOptions& o, const std::string& repro_dir,
+               IndexQueue& q, AppendLog& log)
+        : config_(c), opt_(o), repro_dir_(repro_dir), queue_(q), log_(log) {}
+
+    // The records of the cases run; rethrows the first exception of a worker.
+    std::vector<CaseRecord> run(const OrderSourceFactory& sources,
+                                const std::function<void(const CampaignProgress&)>& on_progress) {
+        progress_.planned = queue_.planned(config_);
+        running_ = std::max(1u, opt_.workers);
+        {
+            CrashGuard guard(log_.fd());
+            std::vector<std::thread> pool;
+            const unsigned n = running_;
+            for (unsigned w = 0; w < n; ++w)
+                pool.emplace_back([this, &sources, w] { work(sources, w); });
+            std::unique_lock<std::mutex> lock(m_);
+            while (running_ > 0) {
+                cv_.wait_for(lock, std::chrono::duration<double>(opt_.progress_interval));
+                progress_.elapsed = clock_.seconds();
+                if (on_progress) on_progress(progress_);
+            }
+            lock.unlock();
+            for (std::thread& t : pool) t.join();
+        }
+        if (error_) std::rethrow_exception(error_);
+        return std::move(fresh_);
+    }
+    int64_t done() const { return progress_.done; }
+    double seconds() const { return clock_.seconds(); }
+
+  private:
+    bool time_left() const { return opt_.seconds < 0 || clock_.seconds() < opt_.seconds; }
+
+    void work(const OrderSourceFactory& sources, unsigned w) {
+        try {
+            std::unique_ptr<OrderSource> source = sources(w);
+            int64_t idx = 0;
+            while (!stop_ && time_left() && queue_.take(idx)) {
+                log_.append(start_line(idx));
+                t_current_case = idx;
+                CaseRecord r = run_case(config_, idx, *source, opt_, repro_dir_);
+                t_current_case = -1;
+                log_.append(record_line(r));
+                std::lock_guard<std::mutex> lock(m_);
+                ++progress_.done;
+                progress_.failures += r.outcome == Outcome::fail;
+                progress_.cyclic += r.outcome == Outcome::cyclic;
+                progress_.skipped += r.outcome == Outcome::skip;
+                fresh_.push_back(std::move(r));
+            }
+        } catch (...) {
+            t_current_case = -1;
+            std::lock_guard<std::mutex> lock(m_);
+            if (!error_) error_ = std::current_exception();
+            stop_ = true;
+        }
+        std::lock_guard<std::mutex> lock(m_);
+        --running_;
+        cv_.notify_all();
+    }
+
+    const CampaignConfig& config_;
+    const RunOptions& opt_;
+    const std::string& repro_dir_;
+    IndexQueue& queue_;
+    AppendLog& log_;
+    std::mutex m_;
+    std::condition_variable cv_;
+    std::vector<CaseRecord> fresh_;
+    CampaignProgress progress_;
+    unsigned running_ = 0;
+    std::exception_ptr error_;
+    std::atomic<bool> stop_{false};
+    Stopwatch clock_;
+};
+
+// Every record by index (this run's replace earlier ones), the summary over all runs, written
+// to OUT/summary.json and OUT/summary.txt.
+void finish(const CampaignConfig& config, const RunOptions& opt, std::vector<CaseRecord> previous,
+            std::vector<CaseRecord> fresh, CampaignResult& result) {
+    std::map<int64_t, CaseRecord> all;
+    for (CaseRecord& r : previous) all[r.index] = std::move(r);
+    for (CaseRecord& r : fresh) all[r.index] = std::move(r);
+    for (auto& [k, r] : all) result.records.push_back(std::move(r));
+    result.summary = summarize(result.records);
+    RunTotals runs = read_runs(opt.out_dir + "/runs.jsonl");
+    result.summary.wall_seconds = runs.wall, result.summary.cpu_seconds = runs.cpu;
+    result.summary.workers = runs.workers;
+    JsonWriter sw;
+    write_summary_json(sw, result.summary, config);
+    write_text_atomic(opt.out_dir + "/summary.json", sw.str() + "\n");
+    write_text_atomic(opt.out_dir + "/summary.txt", summary_text(result.summary, config));
+}
+
+} // namespace
+
 CampaignResult run_campaign(const CampaignConfig& config, const RunOptions& opt,
                             const OrderSourceFactory& sources,
                             const std::function<void(const CampaignProgress&)>& on_progress) {
@@ -263,77 +365,15 @@ CampaignResult run_campaign(const CampaignConfig& config, const RunOptions& opt,
     std::set<int64_t> done;
     for (const CaseRecord& r : previous.records) done.insert(r.index);
     IndexQueue queue(config, done, opt.cases);
-
-    std::mutex m;
-    std::condition_variable cv;
-    std::vector<CaseRecord> fresh;
-    CampaignProgress progress;
-    progress.planned = queue.planned(config);
-    unsigned running = std::max(1u, opt.workers);
-    std::exception_ptr error;
-    std::atomic<bool> stop{false};
-    Stopwatch clock;
     const double cpu0 = cpu_seconds();
-    auto worker = [&](unsigned w) {
-        try {
-            std::unique_ptr<OrderSource> source = sources(w);
-            int64_t idx = 0;
-            while (!stop && (opt.seconds < 0 || clock.seconds() < opt.seconds) && queue.take(idx)) {
-                log.append(start_line(idx));
-                t_current_case = idx;
-                CaseRecord r = run_case(config, idx, *source, opt, repro_dir);
-                t_current_case = -1;
-                log.append(record_line(r));
-                std::lock_guard<std::mutex> lock(m);
-                ++progress.done;
-                progress.failures += r.outcome == Outcome::fail,
-                    progress.cyclic += r.outcome == Outcome::cyclic;
-                progress.skipped += r.outcome == Outcome::skip;
-                fresh.push_back(std::move(r));
-            }
-        } catch (...) {
-            t_current_case = -1;
-            std::lock_guard<std::mutex> lock(m);
-            if (!error) error = std::current_exception();
-            stop = true;
-        }
-        std::lock_guard<std::mutex> lock(m);
-        --running;
-        cv.notify_all();
-    };
-    {
-        CrashGuard guard(log.fd());
-        std::vector<std::thread> pool;
-        const unsigned nw = running;
-        for (unsigned w = 0; w < nw; ++w) pool.emplace_back(worker, w);
-        std::unique_lock<std::mutex> lock(m);
-        while (running > 0) {
-            cv.wait_for(lock, std::chrono::duration<double>(opt.progress_interval));
-            progress.elapsed = clock.seconds();
-            if (on_progress) on_progress(progress);
-        }
-        lock.unlock();
-        for (std::thread& t : pool) t.join();
-    }
-    if (error) std::rethrow_exception(error);
+    WorkerPool pool(config, opt, repro_dir, queue, log);
+    std::vector<CaseRecord> fresh = pool.run(sources, on_progress);
     JsonWriter rw(false);
-    rw.begin_object().field("wall", clock.seconds()).field("cpu", cpu_seconds() - cpu0);
-    rw.field("ran", progress.done).field("workers", std::max(1u, opt.workers)).end_object();
+    rw.begin_object().field("wall", pool.seconds()).field("cpu", cpu_seconds() - cpu0);
+    rw.field("ran", pool.done()).field("workers", std::max(1u, opt.workers)).end_object();
     AppendLog(opt.out_dir + "/runs.jsonl").append(rw.str());
-
-    result.ran = progress.done;
-    std::map<int64_t, CaseRecord> all;
-    for (CaseRecord& r : previous.records) all[r.index] = std::move(r);
-    for (CaseRecord& r : fresh) all[r.index] = std::move(r);
-    for (auto& [k, r] : all) result.records.push_back(std::move(r));
-    result.summary = summarize(result.records);
-    RunTotals runs = read_runs(opt.out_dir + "/runs.jsonl");
-    result.summary.wall_seconds = runs.wall, result.summary.cpu_seconds = runs.cpu;
-    result.summary.workers = runs.workers;
-    JsonWriter sw;
-    write_summary_json(sw, result.summary, config);
-    write_text_atomic(opt.out_dir + "/summary.json", sw.str() + "\n");
-    write_text_atomic(opt.out_dir + "/summary.txt", summary_text(result.summary, config));
+    result.ran = pool.done();
+    finish(config, opt, std::move(previous.records), std::move(fresh), result);
     return result;
 }
 
