@@ -108,8 +108,8 @@ class IndexQueue {
     }
     int64_t planned(const CampaignConfig& c) const {
         if (limit_ < 0) return -1;
-        int64_t n = 0;
-        for (int64_t k = c.shard; k < limit_; k += c.shards) n += done_.count(k) ? 0 : 1;
+        int64_t n = limit_ > c.shard ? (limit_ - c.shard + c.shards - 1) / c.shards : 0;
+        for (int64_t k : done_) n -= k < limit_ && c.in_shard(k) ? 1 : 0;
         return n;
     }
 
