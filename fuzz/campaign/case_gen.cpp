@@ -37,6 +37,8 @@ ViewRecipe draw_view(const CampaignConfig& c, Rng& rng) {
     r.axis = static_cast<int>(rng.below(3));
     r.sign = rng.coin(0.5) ? 1 : -1;
     r.phase = rng.coin(0.5) ? 0.0 : 0.5;
+    const int64_t side = *std::max_element(c.sizes.begin(), c.sizes.end());
+    r.max_special_pixels = 16 * side * side; // 384 x 384 with the default sizes
     return r;
 }
 
@@ -202,6 +204,18 @@ Vec3 cell_centre(const Mesh& m, std::size_t c) {
     return sum / static_cast<double>(ids.size());
 }
 
+// The special view `pick` selects among those within the pixel cap (families size some views
+// themselves, e.g. a pixel spacing that resolves a crossing), or -1.
+int pick_special(const ViewRecipe& r, const CaseTruth& truth) {
+    std::vector<int> fit;
+    for (std::size_t k = 0; k < truth.views.size(); ++k) {
+        const View& v = truth.views[k].view;
+        if (r.max_special_pixels <= 0 || int64_t(v.width) * v.height <= r.max_special_pixels)
+            fit.push_back(static_cast<int>(k));
+    }
+    return fit.empty() ? -1 : fit[r.pick % fit.size()];
+}
+
 } // namespace
 
 View resolve_view(const ViewRecipe& r, const Mesh& mesh, const CaseTruth& truth, int& special,
@@ -211,8 +225,7 @@ View resolve_view(const ViewRecipe& r, const Mesh& mesh, const CaseTruth& truth,
     name = to_string(r.kind);
     switch (r.kind) {
     case ViewKind::special:
-        if (!truth.views.empty()) {
-            special = static_cast<int>(r.pick % truth.views.size());
+        if ((special = pick_special(r, truth)) >= 0) {
             name = "special:" + truth.views[static_cast<std::size_t>(special)].name;
             return truth.views[static_cast<std::size_t>(special)].view;
         }

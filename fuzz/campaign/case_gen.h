@@ -24,9 +24,10 @@ struct ViewRecipe {
     Vec3 dir{0, 0, 1};        // unit: the view direction (the eye lies at -dir from the target)
     Vec3 unit{0.5, 0.5, 0.5}; // box_point: the eye's position in the box, in [0, 1]^3
     double fovy_deg = 30;
-    uint64_t pick = 0;       // inside: the cell; special: the view
-    int axis = 2, sign = -1; // lattice: along sign * e_axis
-    double phase = 0;        // lattice: 0 rays through lattice points, 0.5 midway
+    uint64_t pick = 0;              // inside: the cell; special: the view
+    int64_t max_special_pixels = 0; // special views larger than this are not taken (0: any)
+    int axis = 2, sign = -1;        // lattice: along sign * e_axis
+    double phase = 0;               // lattice: 0 rays through lattice points, 0.5 midway
 };
 
 struct CaseSpec {
