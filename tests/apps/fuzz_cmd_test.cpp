@@ -136,8 +136,9 @@ TEST(FuzzCmd, OrderCmdTestsTheUsersSorter) {
         bin +
         " sort {mesh} --view {view} --order {order}.t --allow-cycles && tac {order}.t > {order}";
     std::string out = scratch("rev");
-    RunResult bad =
-        run_visorder(campaign(out, 6, {"--order-cmd", reversed, "--families", "slabs", "--json"}));
+    RunResult bad = run_visorder(campaign(
+        out, 6,
+        {"--order-cmd", reversed, "--families", "slabs", "--json", "--shrink-seconds", "0.5"}));
     EXPECT_EXIT_CODE(bad, 1);
     EXPECT_GT(number_at(parse_json(bad), "failures.violations"), 0) << bad.out;
     std::string dir = first_repro(out);
