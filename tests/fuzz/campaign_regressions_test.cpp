@@ -154,4 +154,21 @@ TEST(FuzzRegression, HelixParametersTheGeneratorAcceptsGiveValidMeshes) {
     }
 }
 
+// Campaign seed 3 with the families of branch families2: `stiff` with shape=sliver (its
+// defaults) places bipyramids whose tetrahedra overlap other bipyramids' (13 of 143 sliver
+// cases; an exact separating-axis check over rationals agrees with the oracle). Shrunk: two
+// tetrahedra. Skipped until the family is in the registry.
+TEST(FuzzRegression, StiffSliversDoNotOverlap) {
+    if (!families::find_family("stiff")) GTEST_SKIP() << "no stiff family (branch families2)";
+    Mesh m = families::generate("stiff", {{"shape", "sliver"}, {"count", "4"}, {"angle", "0.001"}},
+                                209243);
+    View v;
+    v.width = 24, v.height = 24;
+    v.eye = {6.7, 2.3, 0.96}, v.target = {5.1, -5.1, -7.2}, v.up = {0, 0, 1};
+    v.fovy_deg = 110;
+    Topology topo(m);
+    Oracle oracle(m, topo);
+    EXPECT_EQ(oracle.trace(Camera(v), 1).stats.overlapping_pairs, 0u);
+}
+
 #endif
