@@ -40,7 +40,7 @@ if(TARGET visorder_oracle)
   visorder_test(oracle DEPS visorder_oracle visorder::sort visorder_families gmpxx ${VISORDER_GMP})
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
-  visorder_test(fuzz DEPS visorder_families)
+  visorder_test(fuzz DEPS visorder_families visorder::sort gmpxx ${VISORDER_GMP})
 endif()
 if(TARGET test_fuzz AND TARGET visorder_campaign)  # tests/fuzz/campaign_*_test.cpp
   target_link_libraries(test_fuzz PRIVATE visorder_campaign)
