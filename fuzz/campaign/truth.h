@@ -1,9 +1,9 @@
 #pragma once
 // What the campaign knows about a generated mesh without an oracle: the families' ground truth
-// (acyclic by construction, or a visibility cycle visible from named views) and the views with
-// exactly stated properties the family offers. The registry's ground-truth accessors are the
-// source; this adapter turns them into the campaign's form, so that a family that states its
-// truth is checked without any change here.
+// (families/truth.h: acyclic by construction, or a visibility cycle visible from named views) and
+// the views with exactly stated properties the families offer (families/views.h), in the
+// campaign's form. Every family of the registry that states its truth is checked with no change
+// here.
 #include "mesh/mesh.h"
 #include "view/view.h"
 

@@ -154,12 +154,11 @@ TEST(FuzzRegression, HelixParametersTheGeneratorAcceptsGiveValidMeshes) {
     }
 }
 
-// Campaign seed 3 with the families of branch families2: `stiff` with shape=sliver (its
+// Campaign seed 3 (families of branch families2, now on main): `stiff` with shape=sliver (its
 // defaults) places bipyramids whose tetrahedra overlap other bipyramids' (13 of 143 sliver
 // cases; an exact separating-axis check over rationals agrees with the oracle). Shrunk: two
-// tetrahedra. Skipped until the family is in the registry.
+// tetrahedra.
 TEST(FuzzRegression, StiffSliversDoNotOverlap) {
-    if (!families::find_family("stiff")) GTEST_SKIP() << "no stiff family (branch families2)";
     Mesh m = families::generate("stiff", {{"shape", "sliver"}, {"count", "4"}, {"angle", "0.001"}},
                                 209243);
     View v;
