@@ -28,10 +28,14 @@ double cpu_seconds() {
            1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-// --- Crash records: a fatal signal in a worker writes {"index":N,"crash":"SIG..."} for the
-// case that thread was running (synchronous signals arrive on the faulting thread), then dies
-// of the signal as it would have.
+// --- Crash records: a fatal signal in a worker writes
+// {"index":N,"crash":"SIG...","phase":"...","detail":"..."} for the case that thread was running
+// (synchronous signals arrive on the faulting thread), then dies of the signal as it would have.
+// The phase says what the case was doing; during generation, the detail is the `visorder gen`
+// command of the parameters being tried (the crash may be inside the family's generator).
 thread_local int64_t t_current_case = -1;
+thread_local const char* t_phase = "";
+thread_local char t_detail[1024] = "";
 std::atomic<int> g_crash_fd{-1};
 constexpr int kCrashSignals[] = {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL};
 
@@ -50,25 +54,48 @@ const char* signal_name(int sig) {
     }
 }
 
+// Appends `text` to buf (async-signal-safe: no allocation, no library call).
+void put(char* buf, int& n, int cap, const char* text) {
+    while (*text && n < cap) buf[n++] = *text++;
+}
+
 void crash_handler(int sig) {
     int fd = g_crash_fd.load();
     int64_t idx = t_current_case;
     if (fd >= 0 && idx >= 0) {
-        char buf[96], digits[24];
-        int nd = 0;
+        char buf[1200], digits[24];
+        int nd = 0, n = 0;
+        const int cap = static_cast<int>(sizeof buf) - 4;
         for (int64_t v = idx; nd == 0 || v > 0; v /= 10)
             digits[nd++] = static_cast<char>('0' + v % 10);
-        int n = 0;
-        for (const char* p = "{\"index\":"; *p;) buf[n++] = *p++;
+        put(buf, n, cap, "{\"index\":");
         while (nd > 0) buf[n++] = digits[--nd];
-        for (const char* p = ",\"crash\":\""; *p;) buf[n++] = *p++;
-        for (const char* p = signal_name(sig); *p;) buf[n++] = *p++;
+        put(buf, n, cap, ",\"crash\":\"");
+        put(buf, n, cap, signal_name(sig));
+        put(buf, n, cap, "\",\"phase\":\"");
+        put(buf, n, cap, t_phase);
+        put(buf, n, cap, "\",\"detail\":\"");
+        put(buf, n, cap, t_detail);
         buf[n++] = '"', buf[n++] = '}', buf[n++] = '\n';
         ssize_t ignored = ::write(fd, buf, static_cast<std::size_t>(n));
         (void)ignored;
     }
     std::signal(sig, SIG_DFL);
     std::raise(sig);
+}
+
+// The `visorder gen` command of a try, kept for the crash handler (characters that would need
+// escaping in JSON are dropped; parameter names and values have none).
+void note_generation(const std::string& family, const std::map<std::string, std::string>& params,
+                     uint64_t seed) {
+    std::string cmd = "visorder gen " + family + " --seed " + std::to_string(seed);
+    for (const auto& [k, v] : params) cmd += " --" + k + " " + v;
+    std::size_t n = 0;
+    for (char c : cmd)
+        if (n + 1 < sizeof t_detail && c != '"' && c != '\\' &&
+            static_cast<unsigned char>(c) >= 0x20)
+            t_detail[n++] = c;
+    t_detail[n] = 0;
 }
 
 class CrashGuard {
@@ -179,22 +206,24 @@ void prepare_dir(const CampaignConfig& config, const RunOptions& opt) {
     write_text_atomic(cj, w.str() + "\n");
 }
 
-// Crash records found on resume get an unshrunk reproducer (the case regenerated).
+// Crash records found on resume get a reproducer: the case regenerated, unshrunk, when it died
+// after its generation; the generator's command (README.txt) when it died inside the generator.
 int64_t recover_crashes(const CampaignConfig& config, std::vector<CaseRecord>& records,
                         const std::string& repro_dir, AppendLog& log) {
     int64_t n = 0;
     for (CaseRecord& r : records) {
         if (r.kind != FailureKind::crash || !r.repro.empty()) continue;
         ++n;
-        GeneratedCase g = generate_case(config, r.index);
-        std::string message = r.message;
-        r.family = g.spec.family, r.params = g.spec.params, r.family_seed = g.spec.family_seed;
-        r.cell_budget = g.spec.cell_budget, r.view_name = g.view_name, r.view = g.view;
-        r.cells = static_cast<int64_t>(g.mesh.num_cells()), r.message = message;
-        if (g.skip.empty()) {
+        r.repro = case_dir(repro_dir, r.index);
+        if (r.crash_phase == "generate") {
+            write_generator_crash(r.repro, r.index, config.seed, r.message);
+        } else {
+            GeneratedCase g = generate_case(config, r.index);
+            r.family = g.spec.family, r.params = g.spec.params, r.family_seed = g.spec.family_seed;
+            r.cell_budget = g.spec.cell_budget, r.view_name = g.view_name, r.view = g.view;
+            r.cells = r.repro_cells = static_cast<int64_t>(g.mesh.num_cells());
             ReproInfo info = repro_info(config, r, nullptr);
             info.cells_before = info.cells = r.cells;
-            r.repro = case_dir(repro_dir, r.index), r.repro_cells = r.cells;
             write_repro(r.repro, info, g.mesh, g.view, {});
         }
         log.append(record_line(r));
@@ -214,7 +243,9 @@ CaseRecord run_case(const CampaignConfig& config, int64_t index, OrderSource& so
     Stopwatch clock;
     CaseRecord r;
     r.index = index;
-    GeneratedCase g = generate_case(config, index);
+    t_phase = "generate";
+    GeneratedCase g = generate_case(config, index, note_generation);
+    t_phase = "check", t_detail[0] = 0;
     r.family = g.spec.family, r.params = g.spec.params, r.family_seed = g.spec.family_seed;
     r.cell_budget = g.spec.cell_budget, r.view_name = g.view_name, r.view = g.view;
     r.times.generate = clock.lap();
@@ -229,6 +260,7 @@ CaseRecord run_case(const CampaignConfig& config, int64_t index, OrderSource& so
         ReproInfo info = repro_info(config, r, &source);
         info.cells_before = info.cells = r.cells;
         r.repro = case_dir(repro_dir, index);
+        t_phase = "shrink";
         if (opt.shrink) {
             ShrinkTruth st{g.truth.kind == TruthKind::acyclic ? TruthKind::acyclic
                                                               : TruthKind::unknown,

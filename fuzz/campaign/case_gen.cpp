@@ -107,7 +107,7 @@ std::string halve_largest(const std::vector<ParamSpec>& specs,
 // the parameters invalid is undone and that parameter left alone); false when this draw of
 // parameters gives no valid mesh within the budget.
 bool try_generate(const families::FamilyInfo& f, std::map<std::string, std::string>& params,
-                  uint64_t seed, int64_t budget, Mesh& out) {
+                  uint64_t seed, int64_t budget, Mesh& out, const GenerateHook& hook) {
     Limits limits;
     limits.max_cells = static_cast<uint64_t>(budget);
     std::vector<std::string> frozen;
@@ -115,6 +115,7 @@ bool try_generate(const families::FamilyInfo& f, std::map<std::string, std::stri
     std::string last;
     for (int step = 0; step < 64; ++step) {
         try {
+            if (hook) hook(f.name, params, seed);
             out = families::generate(f.name, params, seed, limits);
             return true;
         } catch (const ResourceError&) {
@@ -139,7 +140,7 @@ Vec3 random_direction(Rng& rng) {
     }
 }
 
-GeneratedCase generate_case(const CampaignConfig& config, int64_t index) {
+GeneratedCase generate_case(const CampaignConfig& config, int64_t index, const GenerateHook& hook) {
     GeneratedCase g;
     CaseSpec& s = g.spec;
     s.index = index;
@@ -164,7 +165,7 @@ GeneratedCase generate_case(const CampaignConfig& config, int64_t index) {
             s.params.clear();
             const bool vary = (perturb || attempt > 0) && attempt < 6; // the last tries: defaults
             for (const ParamSpec& p : f->params) s.params[p.name] = sample_param(p, pr, vary);
-            made = try_generate(*f, s.params, s.family_seed, budget, g.mesh);
+            made = try_generate(*f, s.params, s.family_seed, budget, g.mesh, hook);
         }
         s.cell_budget = budget;
         if (budget == config.max_cells) break;

@@ -12,6 +12,7 @@
 #include "view/view.h"
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -49,10 +50,16 @@ struct GeneratedCase {
     std::string skip;      // non-empty: no case (no parameters fit the budget), why
 };
 
+// Called before every call of the family's generator (the parameters of each try), so that a
+// crash inside a generator can be reported with the parameters that caused it.
+using GenerateHook = std::function<void(
+    const std::string& family, const std::map<std::string, std::string>& params, uint64_t seed)>;
+
 // Generates case `index` of `config`. Never throws for family errors (UsageError for a parameter
 // combination, ResourceError over the budget): it retries other parameters, and reports a skip
 // when none fit. Approximate views (framing), exact lattice views.
-GeneratedCase generate_case(const CampaignConfig& config, int64_t index);
+GeneratedCase generate_case(const CampaignConfig& config, int64_t index,
+                            const GenerateHook& hook = {});
 
 // The view of a recipe for this mesh (and its special views). Sets `special` and `name`.
 View resolve_view(const ViewRecipe& r, const Mesh& mesh, const CaseTruth& truth, int& special,

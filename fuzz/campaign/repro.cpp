@@ -207,6 +207,16 @@ void write_repro(const std::string& dir, const ReproInfo& info, const Mesh& mesh
     write_text_atomic(dir + "/regression_test.cpp.txt", literal_test(info, mesh, view));
 }
 
+void write_generator_crash(const std::string& dir, int64_t index, uint64_t campaign_seed,
+                           const std::string& message) {
+    make_dirs(dir);
+    write_text_atomic(dir + "/README.txt",
+                      "visorder fuzz: case " + std::to_string(index) +
+                          " of the campaign with seed " + std::to_string(campaign_seed) +
+                          " crashed inside the family's generator\n" + message +
+                          "\n\nreplay: run that `visorder gen` command (with --out mesh.vtk).\n");
+}
+
 Repro read_repro(const std::string& dir) {
     Repro r;
     const std::string cj = dir + "/case.json", vj = dir + "/view.json";

@@ -38,6 +38,11 @@ struct ReproInfo {
 void write_repro(const std::string& dir, const ReproInfo& info, const Mesh& mesh, const View& view,
                  const std::vector<int32_t>& order);
 
+// A case whose generator crashed the process: README.txt with the message (which names the
+// `visorder gen` command being tried). No mesh exists to save.
+void write_generator_crash(const std::string& dir, int64_t index, uint64_t campaign_seed,
+                           const std::string& message);
+
 struct Repro {
     ReproInfo info;
     Mesh mesh;

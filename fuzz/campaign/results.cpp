@@ -100,6 +100,7 @@ std::string record_line(const CaseRecord& r) {
     w.field("rays", r.rays).key("times");
     write_times(w, r.times);
     w.field("seconds", r.seconds)
+        .field("crash_phase", r.crash_phase)
         .field("repro", r.repro)
         .field("repro_cells", r.repro_cells)
         .end_object();
@@ -110,8 +111,12 @@ std::string start_line(int64_t index) {
     return "{\"start\":" + std::to_string(index) + "}";
 }
 
-std::string crash_line(int64_t index, const char* signal_name) {
-    return "{\"index\":" + std::to_string(index) + ",\"crash\":\"" + signal_name + "\"}";
+std::string crash_line(int64_t index, const char* signal_name, const char* phase,
+                       const char* detail) {
+    JsonWriter w(false);
+    w.begin_object().field("index", index).field("crash", signal_name).field("phase", phase);
+    w.field("detail", detail).end_object();
+    return w.str();
 }
 
 CaseRecord record_from_json(const Json& j, const std::string& src) {
@@ -119,9 +124,15 @@ CaseRecord record_from_json(const Json& j, const std::string& src) {
     CaseRecord r;
     r.index = static_cast<int64_t>(num(j, "index", src));
     if (const Json* crash = j.find("crash")) {
+        const Json* phase = j.find("phase");
         r.outcome = Outcome::fail, r.kind = FailureKind::crash;
+        r.crash_phase = phase && phase->is_string() ? phase->as_string() : "";
+        const Json* detail = j.find("detail");
         r.message = "the process died of " +
-                    (crash->is_string() ? crash->as_string() : "a signal") + " during this case";
+                    (crash->is_string() ? crash->as_string() : "a signal") + " during this case (" +
+                    (r.crash_phase.empty() ? "?" : r.crash_phase) + ")";
+        if (detail && detail->is_string() && !detail->as_string().empty())
+            r.message += ": " + detail->as_string();
         return r;
     }
     r.family = str(j, "family", src);
@@ -156,6 +167,8 @@ CaseRecord record_from_json(const Json& j, const std::string& src) {
     r.seconds = num(j, "seconds", src);
     r.repro = str(j, "repro", src),
     r.repro_cells = static_cast<int64_t>(num(j, "repro_cells", src));
+    if (const Json* phase = j.find("crash_phase"); phase && phase->is_string())
+        r.crash_phase = phase->as_string();
     return r;
 }
 

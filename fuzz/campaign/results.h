@@ -37,6 +37,7 @@ struct CaseRecord {
     uint64_t rays = 0;
     CaseTimes times;
     double seconds = 0;      // wall-clock time of the whole case
+    std::string crash_phase; // crash records: generate, check or shrink (the handler's note)
     std::string repro;       // the reproducer's folder ("" when none)
     int64_t repro_cells = 0; // cells of the reproducer
 };
@@ -48,7 +49,8 @@ void fill_record(CaseRecord& r, const CaseCheck& c);
 std::string record_line(const CaseRecord& r);
 std::string start_line(int64_t index);
 // The line a crash handler writes (record_from_json reads it as a crash record).
-std::string crash_line(int64_t index, const char* signal_name);
+std::string crash_line(int64_t index, const char* signal_name, const char* phase,
+                       const char* detail = "");
 // InputError(source, key, what) for missing or mistyped members.
 CaseRecord record_from_json(const Json& j, const std::string& source);
 

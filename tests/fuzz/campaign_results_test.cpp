@@ -56,10 +56,14 @@ TEST(CampaignResults, RecordLinesReadBack) {
     EXPECT_EQ(record_line(b), line);
     EXPECT_EQ(b.family_seed, r.family_seed); // 64 bits survive (as text)
     EXPECT_EQ(b.kind, FailureKind::cycle_missed);
-    CaseRecord crash = record_from_json(Json::parse(crash_line(7, "SIGSEGV"), "t"), "t");
+    CaseRecord crash = record_from_json(
+        Json::parse(crash_line(7, "SIGSEGV", "generate", "visorder gen x --seed 1"), "t"), "t");
     EXPECT_EQ(crash.index, 7);
     EXPECT_EQ(crash.kind, FailureKind::crash);
     EXPECT_NE(crash.message.find("SIGSEGV"), std::string::npos);
+    EXPECT_EQ(crash.crash_phase, "generate");
+    EXPECT_NE(crash.message.find("visorder gen x --seed 1"), std::string::npos) << crash.message;
+    EXPECT_EQ(record_from_json(Json::parse(record_line(crash), "t"), "t").crash_phase, "generate");
 }
 
 TEST(CampaignResults, AFileCutByAKillReadsUpToItsLastWholeLine) {
@@ -121,7 +125,7 @@ TEST(CampaignRun, ACrashRecordBecomesAFailureWithAReproducer) {
     run_campaign(c, options(dir, 2), sxmpvo());
     AppendLog log(dir + "/results.jsonl");
     log.append(start_line(2));
-    log.append(crash_line(2, "SIGABRT"));
+    log.append(crash_line(2, "SIGABRT", "check"));
     RunOptions ro = options(dir, 4);
     ro.resume = true;
     CampaignResult r = run_campaign(load_config(dir), ro, sxmpvo());
@@ -168,6 +172,25 @@ TEST(CampaignRunDeathTest, TheCrashHandlerRecordsTheCaseThatCrashed) {
     EXPECT_EQ(f.records[1].index, 1);
     EXPECT_EQ(f.records[1].kind, FailureKind::crash);
     EXPECT_NE(f.records[1].message.find("SIGABRT"), std::string::npos);
+    EXPECT_EQ(f.records[1].crash_phase, "check");
+}
+
+// A crash inside a family's generator: the reproducer is the generator's command.
+TEST(CampaignRun, AGeneratorCrashKeepsTheGenerateCommand) {
+    const std::string dir = test::scratch_dir() + "/c";
+    run_campaign(test::tiny_config(), options(dir, 1), sxmpvo());
+    AppendLog(dir + "/results.jsonl")
+        .append(crash_line(1, "SIGABRT", "generate", "visorder gen helix --seed 3"));
+    RunOptions ro = options(dir, 2);
+    ro.resume = true;
+    CampaignResult r = run_campaign(load_config(dir), ro, sxmpvo());
+    EXPECT_EQ(r.recovered_crashes, 1);
+    EXPECT_EQ(r.ran, 0);
+    const CaseRecord& crash = r.records.at(1);
+    EXPECT_EQ(crash.kind, FailureKind::crash);
+    EXPECT_FALSE(file_exists(crash.repro + "/mesh.vtk"));
+    EXPECT_NE(read_text(crash.repro + "/README.txt").find("visorder gen helix --seed 3"),
+              std::string::npos);
 }
 
 TEST(CampaignRun, ShardsMergeIntoTheWholeCampaign) {
