@@ -216,6 +216,9 @@ int64_t recover_crashes(const CampaignConfig& config, std::vector<CaseRecord>& r
         ++n;
         r.repro = case_dir(repro_dir, r.index);
         if (r.crash_phase == "generate") {
+            CaseSpec spec = case_spec(config, r.index);
+            r.family = spec.family, r.family_seed = spec.family_seed,
+            r.cell_budget = spec.cell_budget;
             write_generator_crash(r.repro, r.index, config.seed, r.message);
         } else {
             GeneratedCase g = generate_case(config, r.index);

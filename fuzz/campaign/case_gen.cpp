@@ -140,9 +140,8 @@ Vec3 random_direction(Rng& rng) {
     }
 }
 
-GeneratedCase generate_case(const CampaignConfig& config, int64_t index, const GenerateHook& hook) {
-    GeneratedCase g;
-    CaseSpec& s = g.spec;
+CaseSpec case_spec(const CampaignConfig& config, int64_t index) {
+    CaseSpec s;
     s.index = index;
     Rng vr = case_rng(config, index, kViewStream);
     s.view = draw_view(config, vr);
@@ -154,6 +153,13 @@ GeneratedCase generate_case(const CampaignConfig& config, int64_t index, const G
     s.cell_budget =
         config.min_cells +
         static_cast<int64_t>(u * u * static_cast<double>(config.max_cells - config.min_cells));
+    return s;
+}
+
+GeneratedCase generate_case(const CampaignConfig& config, int64_t index, const GenerateHook& hook) {
+    GeneratedCase g;
+    g.spec = case_spec(config, index);
+    CaseSpec& s = g.spec;
     const families::FamilyInfo* f = families::find_family(s.family);
     VO_CHECK(f != nullptr);
     Rng pr = case_rng(config, index, kParamStream);

@@ -50,6 +50,10 @@ struct GeneratedCase {
     std::string skip;      // non-empty: no case (no parameters fit the budget), why
 };
 
+// The part of case `index` drawn before any mesh exists: the view recipe, the family, its seed
+// and the cell budget (params empty).
+CaseSpec case_spec(const CampaignConfig& config, int64_t index);
+
 // Called before every call of the family's generator (the parameters of each try), so that a
 // crash inside a generator can be reported with the parameters that caused it.
 using GenerateHook = std::function<void(

@@ -11,6 +11,7 @@
 #include "render/renderer.h"
 #include "sort/sorter.h"
 
+#include <cstdlib>
 #include <gtest/gtest.h>
 
 using namespace vo;
@@ -168,6 +169,24 @@ TEST(FuzzRegression, StiffSliversDoNotOverlap) {
     Topology topo(m);
     Oracle oracle(m, topo);
     EXPECT_EQ(oracle.trace(Camera(v), 1).stats.overlapping_pairs, 0u);
+}
+
+// Campaign seed 5, case 785: TetGen 1.5 aborts inside the `cyclic` family's embedded variant
+// (tetgen.cxx:20991, suppressbdrysteinerpoint: Assertion `len > 0.0' failed), killing the
+// process. The generator must refuse what TetGen cannot mesh instead. Run in a child process.
+TEST(FuzzRegressionDeathTest, EmbeddedCycleGeneratorDoesNotAbort) {
+    auto make = [] {
+        Mesh m = families::generate("cyclic",
+                                    {{"cell", "tet"},
+                                     {"count", "3"},
+                                     {"margin", "1.5"},
+                                     {"thickness", "0.25"},
+                                     {"variant", "embedded"},
+                                     {"width", "0.5"}},
+                                    375475);
+        std::exit(m.num_cells() > 0 ? 0 : 1);
+    };
+    EXPECT_EXIT(make(), ::testing::ExitedWithCode(0), "");
 }
 
 #endif

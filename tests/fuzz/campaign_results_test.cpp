@@ -2,6 +2,7 @@
 // finished is lost or run twice), shards merged into the unsharded campaign, the summary.
 #ifdef VISORDER_WITH_CAMPAIGN
 #include "campaign/campaign.h"
+#include "campaign/case_gen.h"
 #include "campaign/files.h"
 #include "campaign/results.h"
 #include "campaign_test_util.h"
@@ -189,6 +190,7 @@ TEST(CampaignRun, AGeneratorCrashKeepsTheGenerateCommand) {
     const CaseRecord& crash = r.records.at(1);
     EXPECT_EQ(crash.kind, FailureKind::crash);
     EXPECT_FALSE(file_exists(crash.repro + "/mesh.vtk"));
+    EXPECT_EQ(crash.family, case_spec(test::tiny_config(), 1).family);
     EXPECT_NE(read_text(crash.repro + "/README.txt").find("visorder gen helix --seed 3"),
               std::string::npos);
 }
