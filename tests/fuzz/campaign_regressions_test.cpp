@@ -171,22 +171,45 @@ TEST(FuzzRegression, StiffSliversDoNotOverlap) {
     EXPECT_EQ(oracle.trace(Camera(v), 1).stats.overlapping_pairs, 0u);
 }
 
+// Campaign seed 9 (--families cyclic): the embedded variant's TetGen filler overlaps the sticks
+// or itself (an exact separating-axis check over rationals agrees with the oracle), against the
+// families' contract. Shrunk: two tetrahedra, one pixel.
+TEST(FuzzRegression, EmbeddedCycleCellsDoNotOverlap) {
+    Mesh m = families::generate("cyclic",
+                                {{"cell", "tet"},
+                                 {"count", "3"},
+                                 {"margin", "1.5"},
+                                 {"thickness", "0.25"},
+                                 {"variant", "embedded"},
+                                 {"width", "0.5"}},
+                                805907);
+    View v;
+    v.width = 1, v.height = 1;
+    v.eye = {4.22, 12.7, 17.6}, v.target = {2.49, -1.88, 1.77}, v.up = {0, 0, 1};
+    v.projection = Projection::orthographic, v.ortho_height = 0.459;
+    Topology topo(m);
+    Oracle oracle(m, topo);
+    EXPECT_EQ(oracle.trace(Camera(v), 1).stats.overlapping_pairs, 0u);
+}
+
 // Campaign seed 5, case 785: TetGen 1.5 aborts inside the `cyclic` family's embedded variant
 // (tetgen.cxx:20991, suppressbdrysteinerpoint: Assertion `len > 0.0' failed), killing the
-// process. The generator must refuse what TetGen cannot mesh instead. Run in a child process.
-TEST(FuzzRegressionDeathTest, EmbeddedCycleGeneratorDoesNotAbort) {
-    auto make = [] {
+// process; seed 9, case 152: a SIGSEGV in TetGen (margin 2.404, thickness 0.2151). The generator
+// must refuse what TetGen cannot mesh instead. Each runs in a child process.
+TEST(FuzzRegressionDeathTest, EmbeddedCycleGeneratorDoesNotCrash) {
+    auto make = [](const char* margin, const char* thickness, uint64_t seed) {
         Mesh m = families::generate("cyclic",
                                     {{"cell", "tet"},
                                      {"count", "3"},
-                                     {"margin", "1.5"},
-                                     {"thickness", "0.25"},
+                                     {"margin", margin},
+                                     {"thickness", thickness},
                                      {"variant", "embedded"},
                                      {"width", "0.5"}},
-                                    375475);
+                                    seed);
         std::exit(m.num_cells() > 0 ? 0 : 1);
     };
-    EXPECT_EXIT(make(), ::testing::ExitedWithCode(0), "");
+    EXPECT_EXIT(make("1.5", "0.25", 375475), ::testing::ExitedWithCode(0), "");
+    EXPECT_EXIT(make("2.404", "0.2151", 525968), ::testing::ExitedWithCode(0), "");
 }
 
 #endif
