@@ -1,6 +1,7 @@
 #include "campaign/files.h"
 
 #include "core/error.h"
+#include "core/file_io.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -14,16 +15,7 @@
 namespace vo::campaign {
 
 void write_text_atomic(const std::string& path, const std::string& text) {
-    std::string tmp = path + ".tmp-visorder";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        out << text;
-        if (!out.flush()) throw ResourceError("cannot write " + path);
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw ResourceError("cannot write " + path + ": " + std::strerror(errno));
-    }
+    write_file_atomically(path, text);
 }
 
 std::string read_text(const std::string& path, std::size_t max_bytes) {

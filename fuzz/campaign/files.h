@@ -8,7 +8,7 @@
 
 namespace vo::campaign {
 
-// ResourceError "cannot write PATH: why".
+// core/file_io.h's write_file_atomically (ResourceError "cannot write PATH: why").
 void write_text_atomic(const std::string& path, const std::string& text);
 // InputError(path, "", why) when it cannot be read or exceeds max_bytes.
 std::string read_text(const std::string& path, std::size_t max_bytes = std::size_t(1) << 30);
