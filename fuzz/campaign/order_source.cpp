@@ -35,6 +35,7 @@ class SorterSource : public OrderSource {
         out.cyclic = r.cyclic();
         out.cycles = std::move(r.cycles);
         out.broken = r.stats.broken_relations;
+        out.pix_anomalies = r.stats.pix.anomalies;
         return out;
     }
 

@@ -19,6 +19,7 @@ struct OrderOutcome {
     bool cyclic = false;        // the sorter reported visibility cycles
     std::vector<Cycle> cycles;  // witness cycles with their evidence
     int64_t broken = 0;         // relations ignored to complete the order
+    int64_t pix_anomalies = 0;  // SXMPVO's A-buffer lists that did not alternate back/front
     std::string error;          // non-empty: no order (the user's program failed)
 };
 

@@ -66,7 +66,7 @@ void fill_record(CaseRecord& r, const CaseCheck& c) {
     r.reported_cyclic = c.reported_cyclic, r.oracle_cyclic = c.oracle_cyclic;
     r.cycles = c.cycles, r.cycles_verified = c.cycles_verified, r.claim = c.claim;
     r.images = c.images, r.image_max_abs = c.image_max_abs, r.image_differing = c.image_differing;
-    r.rays = c.rays;
+    r.rays = c.rays, r.pix_anomalies = c.pix_anomalies;
     CaseTimes t = c.times;
     t.generate = r.times.generate, t.shrink = r.times.shrink;
     r.times = t;
@@ -93,6 +93,7 @@ std::string record_line(const CaseRecord& r) {
     w.field("reported_cyclic", r.reported_cyclic).field("oracle_cyclic", r.oracle_cyclic);
     w.field("cycles", r.cycles)
         .field("cycles_verified", r.cycles_verified)
+        .field("pix_anomalies", r.pix_anomalies)
         .field("claim", to_string(r.claim));
     w.field("images", r.images)
         .field("image_max_abs", r.image_max_abs)
@@ -158,6 +159,7 @@ CaseRecord record_from_json(const Json& j, const std::string& src) {
     r.oracle_cyclic = flag(j, "oracle_cyclic", src);
     r.cycles = static_cast<int>(num(j, "cycles", src)),
     r.cycles_verified = static_cast<int>(num(j, "cycles_verified", src));
+    r.pix_anomalies = static_cast<int64_t>(num(j, "pix_anomalies", src));
     r.images = flag(j, "images", src), r.image_max_abs = num(j, "image_max_abs", src);
     r.image_differing = static_cast<int64_t>(num(j, "image_differing", src));
     r.rays = static_cast<uint64_t>(num(j, "rays", src));

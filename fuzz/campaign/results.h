@@ -30,6 +30,7 @@ struct CaseRecord {
     int64_t cells = 0, covered_pixels = 0, violating_pixels = 0;
     bool reported_cyclic = false, oracle_cyclic = false;
     int cycles = 0, cycles_verified = 0;
+    int64_t pix_anomalies = 0;
     TruthKind claim = TruthKind::unknown;
     bool images = false;
     double image_max_abs = 0;

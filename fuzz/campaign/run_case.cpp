@@ -17,9 +17,9 @@ namespace {
 
 const char* const kOutcomes[] = {"pass", "cyclic", "fail", "skip"};
 const char* const kKinds[kFailureKinds] = {
-    "none",         "violations",     "cycle_missed", "cycle_unverified",
-    "false_cycle",  "truth_mismatch", "invalid_mesh", "image",
-    "sorter_error", "error",          "crash"};
+    "none",        "violations",     "cycle_missed", "cycle_unverified",
+    "false_cycle", "truth_mismatch", "invalid_mesh", "pix_anomaly",
+    "image",       "sorter_error",   "error",        "crash"};
 
 // A transfer function over the mesh's scalar range with about 2 optical depths across the
 // mesh's diagonal, so that image differences from order show.
@@ -77,6 +77,11 @@ void classify(CaseCheck& r, const OrderCheck& oc, bool reports_cycles, bool all_
         return fail(r, FailureKind::cycle_missed,
                     "no order is correct for this view, and no cycle was reported (" +
                         violation_text(oc) + ")");
+    if (r.pix_anomalies > 0)
+        return fail(r, FailureKind::pix_anomaly,
+                    std::to_string(r.pix_anomalies) +
+                        " A-buffer lists do not alternate back/front faces" +
+                        (X ? " (" + violation_text(oc) + ")" : ""));
     if (!R && !O && X) return fail(r, FailureKind::violations, violation_text(oc));
     if (r.images && !X && all_convex && r.image_differing > 0)
         return fail(r, FailureKind::image,
@@ -108,7 +113,8 @@ void run_steps(const Mesh& mesh, const View& view, const CheckOptions& opt, Orde
     if (!oo.error.empty()) return fail(r, FailureKind::sorter_error, oo.error);
     const std::size_t n = topo.num_cells();
     r.reported_cyclic = source.reports_cycles() && oo.cyclic;
-    r.cycles = static_cast<int>(oo.cycles.size()), r.broken = oo.broken;
+    r.cycles = static_cast<int>(oo.cycles.size()), r.broken = oo.broken,
+    r.pix_anomalies = oo.pix_anomalies;
     for (const Cycle& c : oo.cycles) r.cycles_verified += c.verified ? 1 : 0;
     Oracle oracle(mesh, topo);
     r.times.oracle_build = clock.lap();

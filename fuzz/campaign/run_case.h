@@ -33,12 +33,15 @@ enum class FailureKind : uint8_t {
     truth_mismatch,   // the oracle contradicts the family's ground truth (family or oracle bug)
     invalid_mesh,     // the mesh breaks the families' contract: Topology rejects it, or cells
                       // overlap (the oracle finds overlapping segments)
+    pix_anomaly,      // the sorter's A-buffer found PIX lists that do not alternate back/front
+                      // faces: impossible for a valid mesh (overlapping cells the oracle's rays
+                      // missed, or an A-buffer bug)
     image,            // a correct order of convex cells whose image is not the oracle's
     sorter_error,     // the user's sorter failed (exit status, missing or malformed order)
     error,            // an exception (invalid generated mesh, a sorter's bad order, ...)
     crash,            // the campaign died during the case (recorded on --resume)
 };
-inline constexpr int kFailureKinds = 11;
+inline constexpr int kFailureKinds = 12;
 const char* to_string(FailureKind k);
 FailureKind parse_failure_kind(const std::string& s);
 
@@ -61,6 +64,7 @@ struct CaseCheck {
     bool reported_cyclic = false, oracle_cyclic = false;
     int cycles = 0, cycles_verified = 0;
     int64_t broken = 0;
+    int64_t pix_anomalies = 0; // from the sorter (sxmpvo): A-buffer lists that do not alternate
     TruthKind claim = TruthKind::unknown;
     bool images = false;
     double image_max_abs = 0;
