@@ -43,6 +43,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
   visorder_test(fuzz DEPS visorder_families visorder::sort gmpxx ${VISORDER_GMP}
                 $<TARGET_NAME_IF_EXISTS:visorder_stability>)
 endif()
+if(TARGET test_fuzz AND TARGET visorder_campaign)  # tests/fuzz/campaign_*_test.cpp
+  target_link_libraries(test_fuzz PRIVATE visorder_campaign)
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
   add_subdirectory(apps)
 endif()
