@@ -3,6 +3,7 @@
 // in the generator). Each test states the correct behaviour; those of open bugs fail until the
 // bug is fixed in lib/ or fuzz/families (not by the campaign's owner).
 #ifdef VISORDER_WITH_CAMPAIGN
+#include "core/error.h"
 #include "families/registry.h"
 #include "mesh/topology.h"
 #include "oracle/oracle.h"
@@ -171,25 +172,46 @@ TEST(FuzzRegression, StiffSliversDoNotOverlap) {
     EXPECT_EQ(oracle.trace(Camera(v), 1).stats.overlapping_pairs, 0u);
 }
 
-// Campaign seed 9 (--families cyclic): the embedded variant's TetGen filler overlaps the sticks
-// or itself (an exact separating-axis check over rationals agrees with the oracle), against the
-// families' contract. Shrunk: two tetrahedra, one pixel.
+// Campaign seed 9 (--families cyclic): the embedded variant's TetGen filler overlapped the sticks
+// (an exact separating-axis check over rationals agrees with the oracle), against the families'
+// contract: TetGen had put a Steiner point on a stick's face, so the filler's three triangles and
+// the stick's one did not match. The generator now checks that its cells fill the box exactly
+// once (Topology accepts the mesh and every exterior triangle lies in a face of the box), retries
+// with other switches and margins, and refuses (UsageError) when every attempt fails, as it does
+// for this seed. Shrunk: two tetrahedra, one pixel.
+static Mesh embedded_cycle(const char* margin, const char* thickness, uint64_t seed) {
+    return families::generate("cyclic",
+                              {{"cell", "tet"},
+                               {"count", "3"},
+                               {"margin", margin},
+                               {"thickness", thickness},
+                               {"variant", "embedded"},
+                               {"width", "0.5"}},
+                              seed);
+}
+
 TEST(FuzzRegression, EmbeddedCycleCellsDoNotOverlap) {
-    Mesh m = families::generate("cyclic",
-                                {{"cell", "tet"},
-                                 {"count", "3"},
-                                 {"margin", "1.5"},
-                                 {"thickness", "0.25"},
-                                 {"variant", "embedded"},
-                                 {"width", "0.5"}},
-                                805907);
     View v;
     v.width = 1, v.height = 1;
     v.eye = {4.22, 12.7, 17.6}, v.target = {2.49, -1.88, 1.77}, v.up = {0, 0, 1};
     v.projection = Projection::orthographic, v.ortho_height = 0.459;
-    Topology topo(m);
-    Oracle oracle(m, topo);
-    EXPECT_EQ(oracle.trace(Camera(v), 1).stats.overlapping_pairs, 0u);
+    EXPECT_THROW(embedded_cycle("1.5", "0.25", 805907), UsageError);
+    int made = 0;
+    for (uint64_t seed = 1; seed <= 40; ++seed) {
+        Mesh m;
+        try {
+            m = embedded_cycle("1.5", "0.25", seed);
+        } catch (const UsageError&) {
+            continue;
+        }
+        ++made;
+        Topology topo(m);
+        Oracle oracle(m, topo);
+        View w = v;
+        w.width = w.height = 8, w.ortho_height = 12, w.target = {0, 0, 0};
+        EXPECT_EQ(oracle.trace(Camera(w), 1).stats.overlapping_pairs, 0u) << "seed " << seed;
+    }
+    EXPECT_GE(made, 36); // the refusals are rare (5 of 200 seeds at margin 2.4, thickness 0.21)
 }
 
 // Campaign seed 5, case 785: TetGen 1.5 aborts inside the `cyclic` family's embedded variant
@@ -198,14 +220,7 @@ TEST(FuzzRegression, EmbeddedCycleCellsDoNotOverlap) {
 // must refuse what TetGen cannot mesh instead. Each runs in a child process.
 TEST(FuzzRegressionDeathTest, EmbeddedCycleGeneratorDoesNotCrash) {
     auto make = [](const char* margin, const char* thickness, uint64_t seed) {
-        Mesh m = families::generate("cyclic",
-                                    {{"cell", "tet"},
-                                     {"count", "3"},
-                                     {"margin", margin},
-                                     {"thickness", thickness},
-                                     {"variant", "embedded"},
-                                     {"width", "0.5"}},
-                                    seed);
+        Mesh m = embedded_cycle(margin, thickness, seed);
         std::exit(m.num_cells() > 0 ? 0 : 1);
     };
     EXPECT_EXIT(make("1.5", "0.25", 375475), ::testing::ExitedWithCode(0), "");

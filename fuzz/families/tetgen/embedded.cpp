@@ -4,7 +4,11 @@
 #include "families/detmath.h"
 #include "families/tetgen/tetgen_run.h"
 
+#include "mesh/topology.h"
+#include "core/error.h"
+
 #include <cmath>
+#include <string>
 
 namespace vo::families {
 
@@ -48,13 +52,9 @@ TetgenInput plc_of(const Mesh& sticks, double margin) {
     return in;
 }
 
-} // namespace
-
-Mesh make_embedded_cycle(const CyclicParams& p, const Limits& limits) {
-    Mesh sticks = make_sticks(p.sticks, limits);
-    TetgenOutput out = run_tetgen(kName, plc_of(sticks, p.margin), "pY", limits.max_points);
-    uint64_t cells = out.tets.size() + sticks.num_cells();
-    check_mesh_size(kName, out.points.size(), cells, 4 * cells, limits);
+// TetGen's tetrahedra (in `out`) and the sticks as one mesh.
+Mesh assemble(const Mesh& sticks, const TetgenOutput& out) {
+    const uint64_t cells = out.tets.size() + sticks.num_cells();
     Mesh m;
     reserve_mesh(m, out.points.size(), cells, 4 * cells);
     const Bounds3 box = sticks.bounds();
@@ -68,9 +68,67 @@ Mesh make_embedded_cycle(const CyclicParams& p, const Limits& limits) {
     for (const auto& t : out.tets) push_tet(m, t[0], t[1], t[2], t[3]);
     for (std::size_t c = 0; c < sticks.num_cells(); ++c)
         push_cell(m, sticks.cell_types[c], sticks.cell(c).data(), 4);
-    finish_mesh(m, kName, p.sticks.seed,
-                "generated: the sticks' values, a smooth function of the position elsewhere");
     return m;
+}
+
+// The triangle lies in one face of the box (all three vertices on its plane; exact).
+bool in_box_face(const Vec3& a, const Vec3& b, const Vec3& c, const Bounds3& box) {
+    for (int k = 0; k < 3; ++k)
+        for (double x : {box.lo[k], box.hi[k]})
+            if (a[k] == x && b[k] == x && c[k] == x) return true;
+    return false;
+}
+
+// Empty when the mesh fills the box exactly once, else what is wrong. Every cell is positively
+// oriented (exact), Topology accepts the face matching (no face of three cells, neighbours on
+// opposite sides), and every exterior triangle lies in one face of the box: the boundary of the
+// cells, as a chain, is the box's surface, so every point of the box not on a face lies in
+// exactly one cell (its winding number is 1). TetGen's Steiner points on the sticks' facets
+// (campaign seed 9: the filler overlapped the sticks) break the exterior condition.
+std::string fill_defect(const Mesh& m, const Bounds3& box) {
+    try {
+        Topology topo(m);
+        if (topo.report().degenerate > 0) return "zero-volume tetrahedra";
+        for (const ExteriorTri& t : topo.exterior_tris())
+            if (!in_box_face(m.points[t.v[0]], m.points[t.v[1]], m.points[t.v[2]], box))
+                return "an exterior triangle inside the box (TetGen split a stick's face)";
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return {};
+}
+
+} // namespace
+
+// When TetGen crashes or its mesh does not fill the box exactly once, the generator tries again
+// with "pYY" (no Steiner points on interior facets either), then both with the box grown by 1/8;
+// after kAttempts it refuses with UsageError.
+Mesh make_embedded_cycle(const CyclicParams& p, const Limits& limits) {
+    constexpr int kAttempts = 6;
+    Mesh sticks = make_sticks(p.sticks, limits);
+    std::string why;
+    for (int attempt = 0; attempt < kAttempts; ++attempt) {
+        TetgenInput in = plc_of(sticks, p.margin + (attempt / 2) / 8.0);
+        Bounds3 box;
+        for (std::size_t i = sticks.num_points(); i < in.points.size(); ++i) box.extend(in.points[i]);
+        TetgenOutput out;
+        try {
+            out = run_tetgen(kName, in, attempt % 2 == 0 ? "pY" : "pYY", limits.max_points);
+        } catch (const UsageError& e) {
+            why = e.what();
+            continue;
+        }
+        uint64_t cells = out.tets.size() + sticks.num_cells();
+        check_mesh_size(kName, out.points.size(), cells, 4 * cells, limits);
+        Mesh m = assemble(sticks, out);
+        why = out.zero_volume > 0 ? "zero-volume tetrahedra" : fill_defect(m, box);
+        if (!why.empty()) continue;
+        finish_mesh(m, kName, p.sticks.seed,
+                    "generated: the sticks' values, a smooth function of the position elsewhere");
+        return m;
+    }
+    throw UsageError("gen cyclic: the embedded variant failed " + std::to_string(kAttempts) +
+                     " times (last: " + why + "); try another seed or margin");
 }
 
 } // namespace vo::families

@@ -5,7 +5,12 @@
 #include "predicates/predicates.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <sys/wait.h>
 #include <tetgen.h>
+#include <unistd.h>
 
 namespace vo::families {
 
@@ -101,27 +106,38 @@ void check_input(const std::string& family, const TetgenInput& in) {
     }
 }
 
-TetgenOutput collect(const std::string& family, const TetgenInput& in, tetgenio& out,
+// TetGen's raw output, as the child process sends it through the pipe.
+struct RawOutput {
+    std::vector<double> points;  // 3 per point
+    std::vector<int32_t> tets;   // 4 per tetrahedron
+    int32_t corners = 4;
+};
+
+TetgenOutput collect(const std::string& family, const TetgenInput& in, const RawOutput& out,
                      uint64_t max_points) {
-    if (out.numberofpoints == 0 || out.numberoftetrahedra == 0)
+    const std::size_t np = out.points.size() / 3, nt = out.tets.size() / 4;
+    if (np == 0 || nt == 0)
         throw UsageError("gen " + family + ": TetGen made no tetrahedra (is the surface closed?)");
-    if (static_cast<uint64_t>(out.numberofpoints) > max_points)
-        throw ResourceError("gen " + family + ": TetGen made " +
-                            std::to_string(out.numberofpoints) + " points, more than the limit " +
-                            std::to_string(max_points));
+    if (static_cast<uint64_t>(np) > max_points)
+        throw ResourceError("gen " + family + ": TetGen made " + std::to_string(np) +
+                            " points, more than the limit " + std::to_string(max_points));
     TetgenOutput r;
-    r.points.resize(static_cast<std::size_t>(out.numberofpoints));
-    for (std::size_t i = 0; i < r.points.size(); ++i)
-        r.points[i] = {out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]};
+    r.points.resize(np);
+    for (std::size_t i = 0; i < np; ++i)
+        r.points[i] = {out.points[3 * i], out.points[3 * i + 1], out.points[3 * i + 2]};
     VO_CHECK_MSG(r.points.size() >= in.points.size(), "TetGen dropped input points");
     for (std::size_t i = 0; i < in.points.size(); ++i)
         VO_CHECK_MSG(r.points[i] == in.points[i], "TetGen moved or reordered input points");
-    VO_CHECK(out.numberofcorners == 4);
+    VO_CHECK(out.corners == 4);
     ExactContext ctx;
-    r.tets.resize(static_cast<std::size_t>(out.numberoftetrahedra));
-    for (std::size_t t = 0; t < r.tets.size(); ++t) {
+    r.tets.resize(nt);
+    for (std::size_t t = 0; t < nt; ++t) {
         std::array<int32_t, 4> v;
-        for (int k = 0; k < 4; ++k) v[k] = out.tetrahedronlist[4 * t + k];
+        for (int k = 0; k < 4; ++k) {
+            v[k] = out.tets[4 * t + k];
+            VO_CHECK_MSG(v[k] >= 0 && static_cast<std::size_t>(v[k]) < np,
+                         "TetGen returned a point id out of range");
+        }
         Sign s = orient3d(r.points[v[0]], r.points[v[1]], r.points[v[2]], r.points[v[3]], ctx);
         if (s == Sign::negative) std::swap(v[2], v[3]);
         if (s == Sign::zero) ++r.zero_volume;
@@ -130,25 +146,121 @@ TetgenOutput collect(const std::string& family, const TetgenInput& in, tetgenio&
     return r;
 }
 
-} // namespace
+// Writes all of `n` bytes (the child's side of the pipe); false when the parent went away.
+bool write_all(int fd, const void* data, std::size_t n) {
+    const char* p = static_cast<const char*>(data);
+    while (n > 0) {
+        ssize_t k = ::write(fd, p, n);
+        if (k < 0 && errno == EINTR) continue;
+        if (k <= 0) return false;
+        p += k, n -= static_cast<std::size_t>(k);
+    }
+    return true;
+}
 
-TetgenOutput run_tetgen(const std::string& family, const TetgenInput& in,
-                        const std::string& switches, uint64_t max_points) {
-    check_input(family, in);
+// The child: runs TetGen and sends status, points and tetrahedra; never returns.
+[[noreturn]] void tetgen_child(int fd, const TetgenInput& in, std::string sw) {
     tetgenio tin, tout;
     tin.firstnumber = 0;
     fill_points(tin, in.points);
     fill_facets(tin, in.facets);
     fill_holes(tin, in.holes);
-    std::string sw = switches + "Qz";
+    int32_t status = 0;
     try {
         tetrahedralize(sw.data(), &tin, &tout);
     } catch (int code) {
-        if (code == 1) throw ResourceError("gen " + family + ": TetGen ran out of memory");
-        throw UsageError("gen " + family + ": TetGen failed (" + failure_text(code) +
-                         ") with switches '" + sw + "'; try another seed or resolution");
+        status = code == 0 ? -1 : code;
     }
-    return collect(family, in, tout, max_points);
+    const int64_t head[4] = {status, tout.numberofpoints, tout.numberoftetrahedra,
+                             tout.numberofcorners};
+    bool ok = write_all(fd, head, sizeof head);
+    if (ok && status == 0 && tout.numberofpoints > 0)
+        ok = write_all(fd, tout.pointlist, sizeof(double) * 3 * tout.numberofpoints);
+    if (ok && status == 0 && tout.numberoftetrahedra > 0)
+        ok = write_all(fd, tout.tetrahedronlist,
+                       sizeof(int) * tout.numberofcorners * tout.numberoftetrahedra);
+    ::_exit(ok ? 0 : 1);
+}
+
+// Reads everything the child wrote until it closes the pipe.
+std::vector<char> read_all(int fd) {
+    std::vector<char> buf;
+    char chunk[1 << 16];
+    for (;;) {
+        ssize_t k = ::read(fd, chunk, sizeof chunk);
+        if (k < 0 && errno == EINTR) continue;
+        if (k <= 0) break;
+        buf.insert(buf.end(), chunk, chunk + k);
+    }
+    return buf;
+}
+
+std::string signal_text(int sig) {
+    std::string name = sig == SIGABRT ? " (an assertion failed)"
+                       : sig == SIGSEGV ? " (a segmentation fault)"
+                                        : "";
+    return "crashed with signal " + std::to_string(sig) + name;
+}
+
+// Parses the child's bytes; throws for a crash, a TetGen failure or a short message.
+RawOutput parse_child(const std::string& family, const std::string& sw,
+                      const std::vector<char>& buf, int wstatus) {
+    const std::string where = "gen " + family + ": TetGen ";
+    const std::string hint = " with switches '" + sw + "'; try another seed or resolution";
+    if (WIFSIGNALED(wstatus)) throw UsageError(where + signal_text(WTERMSIG(wstatus)) + hint);
+    int64_t head[4];
+    if (buf.size() < sizeof head) throw UsageError(where + "process ended without output" + hint);
+    std::memcpy(head, buf.data(), sizeof head);
+    if (head[0] == 1) throw ResourceError(where + "ran out of memory");
+    if (head[0] != 0)
+        throw UsageError(where + "failed (" + failure_text(static_cast<int>(head[0])) + ")" + hint);
+    RawOutput r;
+    const std::size_t np = static_cast<std::size_t>(std::max<int64_t>(head[1], 0));
+    const std::size_t nt = static_cast<std::size_t>(std::max<int64_t>(head[2], 0));
+    r.corners = static_cast<int32_t>(head[3]);
+    const std::size_t nc = r.corners == 4 ? 4 : 0;
+    if (buf.size() != sizeof head + np * 3 * sizeof(double) + nt * nc * sizeof(int))
+        throw UsageError(where + "process sent a truncated result" + hint);
+    r.points.resize(3 * np), r.tets.resize(nc * nt);
+    std::memcpy(r.points.data(), buf.data() + sizeof head, r.points.size() * sizeof(double));
+    std::vector<int> ids(nc * nt);
+    std::memcpy(ids.data(), buf.data() + sizeof head + r.points.size() * sizeof(double),
+                ids.size() * sizeof(int));
+    for (std::size_t i = 0; i < ids.size(); ++i) r.tets[i] = ids[i];
+    return r;
+}
+
+// TetGen 1.5 aborts (assert) or crashes on some inputs it accepts (tetgen.cxx:20991,
+// suppressbdrysteinerpoint, found by the fuzz campaign): it runs in a child process, so that
+// such a crash becomes a UsageError instead of killing the caller.
+RawOutput run_isolated(const std::string& family, const TetgenInput& in, const std::string& sw) {
+    int fds[2];
+    if (::pipe(fds) != 0) throw ResourceError("gen " + family + ": cannot create a pipe for TetGen");
+    pid_t pid = ::fork();
+    if (pid < 0) {
+        ::close(fds[0]), ::close(fds[1]);
+        throw ResourceError("gen " + family + ": cannot start a process for TetGen");
+    }
+    if (pid == 0) {
+        ::close(fds[0]);
+        tetgen_child(fds[1], in, sw);
+    }
+    ::close(fds[1]);
+    std::vector<char> buf = read_all(fds[0]);
+    ::close(fds[0]);
+    int wstatus = 0;
+    while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+    }
+    return parse_child(family, sw, buf, wstatus);
+}
+
+} // namespace
+
+TetgenOutput run_tetgen(const std::string& family, const TetgenInput& in,
+                        const std::string& switches, uint64_t max_points) {
+    check_input(family, in);
+    const std::string sw = switches + "Qz";
+    return collect(family, in, run_isolated(family, in, sw), max_points);
 }
 
 } // namespace vo::families

@@ -34,6 +34,8 @@ struct TetgenOutput {
 // non-finite or duplicate points, a flat bounding box, a point set in one plane, facets with
 // bad indices; an output without tetrahedra (an open surface) is refused after. Self-
 // intersecting surfaces crash it too: callers must pass disjoint, non-intersecting surfaces.
+// TetGen runs in a child process (fork + pipe): an assertion or a crash inside it on an input
+// that passed these checks becomes UsageError("gen FAMILY: TetGen crashed with signal ...").
 TetgenOutput run_tetgen(const std::string& family, const TetgenInput& in,
                         const std::string& switches, uint64_t max_points);
 
