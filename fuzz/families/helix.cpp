@@ -6,6 +6,7 @@
 #include "families/build.h"
 #include "families/detmath.h"
 #include "families/rng.h"
+#include "predicates/predicates.h"
 
 namespace vo::families {
 
@@ -136,6 +137,25 @@ void add_tube_cells(const HelixLayout& l, int32_t first_point, Mesh& m) {
     }
 }
 
+// Every tetrahedron positively oriented (exact orient3d), else UsageError. The cross-section lies
+// in the meridian plane, not across the tube: with a pitch that is steep for the section's size
+// (or a thick tube near the axis) consecutive sections are no longer transversal to the tube
+// and Kuhn tetrahedra invert (campaign seed 2: ring 2, pitch 827300; Topology then found
+// overlapping cells).
+void check_orientation(const HelixParams& p, const HelixLayout& l, const Mesh& m) {
+    ExactContext ctx;
+    for (std::size_t c = 0; c < m.num_cells(); ++c) {
+        auto v = m.cell(c);
+        const Sign s = orient3d(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]], ctx);
+        if (s == Sign::positive) continue;
+        fail("cell " + std::to_string(c) + (s == Sign::zero ? " is flat" : " is inverted") +
+             ": the cross-section (ring " + std::to_string(l.ring) + ", tube-radius " +
+             num(p.tube_radius) + ") is not transversal to a tube of pitch " + num(p.pitch) +
+             " with " + std::to_string(l.segments_per_turn) +
+             " segments per turn; use more segments, a smaller pitch or a thinner tube");
+    }
+}
+
 Mesh make_from_values(const ParamValues& v, uint64_t seed, const Limits& limits) {
     return make_helix(from_values(v, seed), limits);
 }
@@ -181,6 +201,7 @@ Mesh make_helix(const HelixParams& p, const Limits& limits) {
     add_tube_cells(l, 0, m);
     add_tube_cells(l, static_cast<int32_t>(per_tube), m);
     VO_CHECK(m.num_cells() == cells);
+    check_orientation(p, l, m);
     finish_mesh(m, kName, p.seed, "generated: inner tube in [0, 0.4], outer tube in [0.6, 1]");
     return m;
 }

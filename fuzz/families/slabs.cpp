@@ -5,6 +5,10 @@
 #include "families/detmath.h"
 #include "families/rng.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
 namespace vo::families {
 
 namespace {
@@ -61,12 +65,28 @@ SlabsParams from_values(const ParamValues& v, uint64_t seed) {
     return p;
 }
 
+std::string shortest(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    return buf;
+}
+
 void validate(const SlabsParams& p) {
     check_params(kName, slabs_specs(), to_values(p));
     if (p.gaps > p.nz - 1)
         throw UsageError(std::string(kName) + ": parameter gaps: " + std::to_string(p.gaps) +
                          " gaps need nz >= " + std::to_string(p.gaps + 1) +
                          " (every slab needs a layer), but nz = " + std::to_string(p.nz));
+    // A rotated point is off by at most about 3 * 2^-53 * |q| (three products and two sums per
+    // coordinate, |q| <= the grid's extent in cells); gaps narrower than kMinRotatedGap times
+    // the extent could close up and the slabs overlap, so they are refused.
+    constexpr double kMinRotatedGap = 1e-12;
+    const double extent = std::max({p.nx, p.ny, p.nz}) + p.gaps * p.gap_width;
+    const bool rotated = p.rx != 0 || p.ry != 0 || p.rz != 0;
+    if (rotated && p.gaps > 0 && p.gap_width > 0 && p.gap_width < kMinRotatedGap * extent)
+        throw UsageError(std::string(kName) + ": parameter gap-width: " + shortest(p.gap_width) +
+                         " is below the rounding of the rotation; rotated slabs need gaps of 0 or "
+                         "at least 1e-12 x the grid's extent");
 }
 
 // Row-major 3x3 rotation Rz * Ry * Rx from degrees (deterministic sine and cosine).
@@ -122,6 +142,7 @@ void add_points(const SlabsParams& p, Mesh& m) {
     Rng jitter(p.seed, 1);
     Vec3 centre{0.5 * p.nx, 0.5 * p.ny, 0.5 * (p.nz + p.gaps * p.gap_width)};
     Vec3 offset{p.ox, p.oy, p.oz};
+    const std::size_t row = std::size_t(p.nx) + 1, plane = row * (std::size_t(p.ny) + 1);
     for (int s = 0; s <= p.gaps; ++s) {
         int k0 = slab_first_layer(p, s), k1 = slab_first_layer(p, s + 1);
         for (int k = k0; k <= k1; ++k) {
@@ -134,7 +155,15 @@ void add_points(const SlabsParams& p, Mesh& m) {
                                dz = jitter.uniform(-1, 1);
                         q += p.jitter * Vec3{dx, dy, end_plane ? 0.0 : dz};
                     }
-                    m.points.push_back(apply(rot, (q - centre) * p.scale) + offset);
+                    // Touching slabs (gap-width 0): the bottom plane of slab s is the top
+                    // plane of slab s - 1, point for point (the same coordinates, other ids),
+                    // so that jitter and rotation cannot make them cross (campaign case 106).
+                    if (s > 0 && k == k0 && p.gap_width == 0) {
+                        const std::size_t below = std::size_t(k + s - 1) * plane + j * row + i;
+                        m.points.push_back(m.points[below]);
+                    } else {
+                        m.points.push_back(apply(rot, (q - centre) * p.scale) + offset);
+                    }
                     m.point_scalars.push_back(
                         field(double(i) / p.nx, double(j) / p.ny, double(k) / p.nz));
                 }

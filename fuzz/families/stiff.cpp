@@ -160,6 +160,11 @@ AxisMap random_axis_map(Rng& rng) {
 
 void make_sliver_shape(const StiffParams& p, Rng& rng, Mesh& m, StiffLayout& l) {
     const double h = sliver_height(p.angle);
+    // Each bipyramid's box starts 1 beyond the previous one's along x, so that the planes
+    // between them separate them (campaign seed 3: with fixed slots 3 apart, an axis map that
+    // puts the local z (extent up to h + 4) on x made neighbours overlap). Every coordinate is a
+    // multiple of 2^-32 below 2^20: the sums are exact.
+    double cursor = 0;
     for (int k = 0; k < p.count; ++k) {
         const double lo = 1 + 0.25 * static_cast<double>(rng.range(0, 4)); // L in [1, 2]
         const double hi = 1 + 0.25 * static_cast<double>(rng.range(0, 4));
@@ -168,7 +173,8 @@ void make_sliver_shape(const StiffParams& p, Rng& rng, Mesh& m, StiffLayout& l) 
         AxisMap map = random_axis_map(rng);
         Bounds3 box;
         for (const Vec3& q : local) box.extend(map(q));
-        const Vec3 slot{3.0 * k, 0, 0};
+        const Vec3 slot{cursor, 0, 0};
+        cursor += box.hi.x - box.lo.x + 1;
         const int32_t base = static_cast<int32_t>(m.points.size());
         for (int i = 0; i < 6; ++i)
             push_point(m, map(local[i]) - box.lo + slot, i < 4 ? 0.2 + 0.6 * (i % 2) : 0.5);

@@ -137,12 +137,15 @@ TEST(FuzzRegression, TouchingJitteredRotatedSlabsDoNotOverlap) {
     EXPECT_EQ(lists.stats.overlapping_pairs, 0u);
 }
 
-// Campaign seed 2, cases 1761 and 2954: helix meshes the generator accepts but Topology rejects
+// Campaign seed 2, cases 1761 and 2954: helix meshes the generator accepted but Topology rejected
 // ("cell 0 and cell 3 share face (0 1 13) but lie on the same side of it"), against the
 // families' contract (registry.h: every generated mesh is valid). Both need a coarse cross-section
-// (ring 2 or 3) and either a very long pitch or a thick tube near the axis.
+// (ring 2 or 3) and either a very long pitch or a thick tube near the axis: the meridian
+// cross-section is then not transversal to the tube and Kuhn tetrahedra invert. The generator
+// now checks every tetrahedron's orientation exactly and refuses such parameters; nearby
+// parameters that it accepts give valid meshes.
 TEST(FuzzRegression, HelixParametersTheGeneratorAcceptsGiveValidMeshes) {
-    const std::vector<std::map<std::string, std::string>> cases = {
+    const std::vector<std::map<std::string, std::string>> refused = {
         {{"ring", "2"}, {"pitch", "827300"}},
         {{"cells", "793"},
          {"outer-radius", "11.59"},
@@ -150,10 +153,26 @@ TEST(FuzzRegression, HelixParametersTheGeneratorAcceptsGiveValidMeshes) {
          {"tube-radius", "1.846"},
          {"turns", "2.531"}},
     };
-    for (const auto& params : cases) {
-        Mesh m = families::generate("helix", params, 0);
-        EXPECT_NO_THROW(Topology topo(m)) << params.begin()->first << " " << params.begin()->second;
+    for (const auto& params : refused)
+        EXPECT_THROW(families::generate("helix", params, 0), UsageError)
+            << params.begin()->first << " " << params.begin()->second;
+    int accepted = 0;
+    for (const char* pitch : {"2.5", "25", "250", "2500", "827300"}) {
+        for (const char* tube : {"0.5", "1.2", "1.846"}) {
+            std::map<std::string, std::string> params = {
+                {"cells", "793"}, {"ring", "2"}, {"pitch", pitch}, {"tube-radius", tube},
+                {"outer-radius", "11.59"}};
+            Mesh m;
+            try {
+                m = families::generate("helix", params, 0);
+            } catch (const UsageError&) {
+                continue;
+            }
+            ++accepted;
+            EXPECT_NO_THROW(Topology topo(m)) << "pitch " << pitch << " tube-radius " << tube;
+        }
     }
+    EXPECT_GE(accepted, 3);
 }
 
 // Campaign seed 3 (families of branch families2, now on main): `stiff` with shape=sliver (its
@@ -170,6 +189,20 @@ TEST(FuzzRegression, StiffSliversDoNotOverlap) {
     Topology topo(m);
     Oracle oracle(m, topo);
     EXPECT_EQ(oracle.trace(Camera(v), 1).stats.overlapping_pairs, 0u);
+    // The cause: bipyramids in fixed slots 3 apart along x, wider than 3 when the random axis
+    // map put their long local axis on x. Now each starts 1 beyond the previous one; seeded
+    // placements and views over every axis map.
+    for (uint64_t seed = 1; seed <= 24; ++seed) {
+        Mesh s = families::generate("stiff", {{"shape", "sliver"}, {"count", "6"}}, seed);
+        Topology t(s);
+        Oracle o(s, t);
+        for (Vec3 eye : {Vec3{30, 9, 7}, Vec3{12, -20, 3}, Vec3{10, 4, -25}}) {
+            View w;
+            w.width = w.height = 24, w.fovy_deg = 60, w.up = {0, 0, 1};
+            w.eye = eye, w.target = {10, 1, 1};
+            EXPECT_EQ(o.trace(Camera(w), 1).stats.overlapping_pairs, 0u) << "seed " << seed;
+        }
+    }
 }
 
 // Campaign seed 9 (--families cyclic): the embedded variant's TetGen filler overlapped the sticks
