@@ -7,6 +7,8 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/timer.h"
+#include "predicates/error_bounds.h"
+#include "predicates/exact.h"
 #include "raster/coverage.h"
 #include "raster/ray_hit.h"
 
@@ -37,7 +39,11 @@ struct Accum {
     std::vector<double> xray;    // emission r, g, b, optical depth
     std::vector<double> maxs;    // maximum scalar (mip), -inf where nothing
     std::vector<double> exit_t, exit_s;
+    std::vector<double> exit_depth, exit_err;  // the scan's plane depth of the exit and its bound
+    std::vector<int32_t> exit_tri;             // the exit's index in the cell's triangle list
     std::vector<int32_t> stamp;  // cell whose exit is stored at the pixel
+    std::vector<double> pending; // emission-absorption: t_in, t_out, s_in, s_out of the segment
+    std::vector<uint8_t> has_pending;  // not yet composited (see BandRenderer::defer)
     std::size_t px(int i, int j) const { return static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i); }
 };
 
@@ -74,6 +80,7 @@ public:
     }
 
     void draw(int32_t cell);
+    void flush();
     RenderStats& stats() { return stats_; }
     ExactContext& ctx() { return ctx_; }
 
@@ -97,6 +104,9 @@ private:
     void find_supporting(const Vec3* verts, int nv);
     const CellTri* triangle_through_eye();
     bool ray_in_supporting_plane(int i, int j);
+    bool strictly_ordered(const CellTri& entry, const PixelHit& in, std::size_t p, int i, int j);
+    void defer(std::size_t p, double dir_len, const double seg[4]);
+    void composite(std::size_t p, double dir_len, double t_in, double t_out, double s_in, double s_out);
 
     const Topology& topo_;
     const PixelGrid& grid_;
@@ -182,28 +192,60 @@ bool BandRenderer::ray_in_supporting_plane(int i, int j) {
 void BandRenderer::segment(int32_t, int i, int j, double t_in, double s_in, double t_out, double s_out) {
     if (ray_in_supporting_plane(i, j)) return;  // a graze: the ray misses the interior
     Ray r = grid_.ray(i, j);
+    std::size_t p = acc_.px(i, j);
+    if (opt_.mode == RenderMode::emission_absorption) {
+        const double seg[4] = {t_in, t_out, s_in, s_out};
+        return defer(p, length(r.dir), seg);
+    }
     double len = (t_out - t_in) * length(r.dir);
     if (!(len > 0)) return;  // a graze: zero contribution
     ++stats_.fragments;
-    std::size_t p = acc_.px(i, j);
-    switch (opt_.mode) {
-    case RenderMode::emission_absorption: {
-        SegmentRGBA seg = opt_.integrator(tf_, s_in, s_out, len);
-        double* a = &acc_.ea[4 * p];
-        SegmentRGBA dst = over(seg, {a[0], a[1], a[2], a[3]});  // back to front
-        a[0] = dst.r, a[1] = dst.g, a[2] = dst.b, a[3] = dst.a;
-        break;
-    }
-    case RenderMode::xray: {
+    if (opt_.mode == RenderMode::xray) {
         XraySegment x = xray_segment(tf_, s_in, s_out, len);
         double* a = &acc_.xray[4 * p];
         a[0] += x.r, a[1] += x.g, a[2] += x.b, a[3] += x.depth;
-        break;
-    }
-    case RenderMode::mip:
+    } else {
         acc_.maxs[p] = std::fmax(acc_.maxs[p], max_scalar_on_segment(s_in, s_out));
-        break;
     }
+}
+
+// The oracle's repair of rounding (oracle/oracle.cpp, order_pixel), replayed back to front: a
+// pixel's segment is composited when the next nearer one arrives, its entry raised to that
+// one's exit when rounding left the two out of order (ill-conditioned hits at edges: fuzz
+// campaign seed 21), or by flush() at the end. Bit-identical to the oracle's image for a
+// correct order, except where a segment is raised past its own exit by its nearer neighbour and
+// then raises the next (three misordered ends in a row; none seen).
+void BandRenderer::defer(std::size_t p, double dir_len, const double seg[4]) {
+    double* q = &acc_.pending[4 * p];
+    if (acc_.has_pending[p]) {
+        const double near_exit = std::max(seg[1], seg[0]);
+        composite(p, dir_len, std::max(q[0], near_exit), q[1], q[2], q[3]);
+    }
+    for (int k = 0; k < 4; ++k) q[k] = seg[k];
+    acc_.has_pending[p] = 1;
+}
+
+void BandRenderer::composite(std::size_t p, double dir_len, double t_in, double t_out, double s_in, double s_out) {
+    double len = (std::max(t_out, t_in) - t_in) * dir_len;
+    if (!(len > 0)) return;  // a graze: zero contribution
+    ++stats_.fragments;
+    SegmentRGBA seg = opt_.integrator(tf_, s_in, s_out, len);
+    double* a = &acc_.ea[4 * p];
+    SegmentRGBA dst = over(seg, {a[0], a[1], a[2], a[3]});  // back to front
+    a[0] = dst.r, a[1] = dst.g, a[2] = dst.b, a[3] = dst.a;
+}
+
+// Composites the nearest segment of every pixel of the band.
+void BandRenderer::flush() {
+    if (opt_.mode != RenderMode::emission_absorption) return;
+    for (int j = band_.y0; j <= band_.y1; ++j)
+        for (int i = band_.x0; i <= band_.x1; ++i) {
+            std::size_t p = acc_.px(i, j);
+            if (!acc_.has_pending[p]) continue;
+            const double* q = &acc_.pending[4 * p];
+            composite(p, length(grid_.ray(i, j).dir), q[0], q[1], q[2], q[3]);
+            acc_.has_pending[p] = 0;
+        }
 }
 
 // Cells around the eye (no front-facing triangle): each exit pairs with the eye at t = 0; the
@@ -263,6 +305,27 @@ const CellTri* BandRenderer::triangle_through_eye() {
     return nullptr;
 }
 
+// Filtered exact: whether the pixel's ray (unperturbed) meets the entry triangle's plane strictly
+// before the exit's (SPEC §2: a ray through an edge or a vertex of a convex cell whose entry and
+// exit hits coincide only touches it; the oracle's rule "ties are grazes"). The scan's depths
+// decide when they differ by more than their error bounds; otherwise the exact comparison of the
+// two plane parameters (by cross-multiplication, no perturbation). Without this the renderer
+// integrated rounding-length segments there, or, where an exit plane is nearly parallel to the
+// ray, a wrong one (fuzz campaign seed 21: rays through a vertex, up to 0.097 off).
+bool BandRenderer::strictly_ordered(const CellTri& entry, const PixelHit& in, std::size_t p, int i, int j) {
+    const double diff = acc_.exit_depth[p] - in.t;
+    const double bound = (acc_.exit_err[p] + in.t_err) * (1.0 + 4.0 * bounds::kUnitRoundoff);
+    if (diff > bound) return true;
+    if (-diff > bound) return false;
+    ++ctx_.stats[PredicateKind::hit_depth];
+    if (!ctx_.exact()) return diff > 0;
+    const CellTri& exit = tris_[static_cast<std::size_t>(acc_.exit_tri[p])];
+    const Ray r = grid_.ray(i, j);
+    const Vec3 zero{0, 0, 0};
+    return exact::compare_hits({exit.v[0], exit.v[1], exit.v[2]}, {entry.v[0], entry.v[1], entry.v[2]},
+                               r.origin, r.dir, zero, zero, !grid_.perspective()) == Sign::positive;
+}
+
 void BandRenderer::draw(int32_t cell) {
     if (topo_.status(static_cast<std::size_t>(cell)) == CellStatus::degenerate) return;
     gather(cell);
@@ -279,24 +342,27 @@ void BandRenderer::draw(int32_t cell) {
     const PixelRect* hint = exact_rect ? &rect : nullptr;
     // Exits first (back-facing triangles), then entries (front-facing) pair with them.
     exits_.clear();
-    for (const CellTri& t : tris_) {
-        if (t.facing != Sign::negative || !scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, hint, ctx_, false)) continue;
+    for (std::size_t k = 0; k < tris_.size(); ++k) {
+        const CellTri& t = tris_[k];
+        if (t.facing != Sign::negative || !scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, hint, ctx_, true)) continue;
         TriHitter th = hitter(t);
-        scan_.scan(ctx_, [&](int i, int j, const PixelHit&) {
+        scan_.scan(ctx_, [&](int i, int j, const PixelHit& ph) {
             RayHit h = th(i, j);
             std::size_t p = acc_.px(i, j);
             acc_.stamp[p] = cell, acc_.exit_t[p] = h.t, acc_.exit_s[p] = h.s;
+            acc_.exit_depth[p] = ph.t, acc_.exit_err[p] = ph.t_err, acc_.exit_tri[p] = static_cast<int32_t>(k);
             exits_.push_back({i, j});
         });
     }
     if (exits_.empty()) return;
     if (!any_front && grid_.perspective()) return eye_segments(cell, exits_);
     for (const CellTri& t : tris_) {
-        if (t.facing != Sign::positive || !scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, hint, ctx_, false)) continue;
+        if (t.facing != Sign::positive || !scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, hint, ctx_, true)) continue;
         TriHitter th = hitter(t);
-        scan_.scan(ctx_, [&](int i, int j, const PixelHit&) {
+        scan_.scan(ctx_, [&](int i, int j, const PixelHit& ph) {
             std::size_t p = acc_.px(i, j);
             if (acc_.stamp[p] != cell) return void(++stats_.unpaired);
+            if (!strictly_ordered(t, ph, p, i, j)) return;  // a graze at an edge or a vertex
             RayHit h = th(i, j);
             segment(cell, i, j, h.t, h.s, acc_.exit_t[p], acc_.exit_s[p]);
         });
@@ -360,10 +426,14 @@ Image Renderer::render(const Camera& cam, const TransferFunction& tf, const std:
     Accum acc;
     acc.w = w;
     const auto npx = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    if (opt.mode == RenderMode::emission_absorption) acc.ea.assign(4 * npx, 0.0);
+    if (opt.mode == RenderMode::emission_absorption) {
+        acc.ea.assign(4 * npx, 0.0);
+        acc.pending.assign(4 * npx, 0.0), acc.has_pending.assign(npx, 0);
+    }
     if (opt.mode == RenderMode::xray) acc.xray.assign(4 * npx, 0.0);
     if (opt.mode == RenderMode::mip) acc.maxs.assign(npx, -1e301);
     acc.exit_t.assign(npx, 0.0), acc.exit_s.assign(npx, 0.0), acc.stamp.assign(npx, -1);
+    acc.exit_depth.assign(npx, 0.0), acc.exit_err.assign(npx, 0.0), acc.exit_tri.assign(npx, -1);
     const unsigned threads = std::max(1u, std::min<unsigned>(opt.threads, static_cast<unsigned>(h)));
     std::vector<RenderStats> part(threads);
     std::vector<ExactContext> part_ctx(threads);
@@ -374,6 +444,7 @@ Image Renderer::render(const Camera& cam, const TransferFunction& tf, const std:
         BandRenderer br(topo_, grid, tf, opt, in_facing, ex_facing, band, acc);
         const std::size_t n = topo_.num_cells();
         for (std::size_t k = 0; k < n; ++k) br.draw(order ? (*order)[k] : static_cast<int32_t>(k));
+        br.flush();
         part[t] = br.stats();
         part_ctx[t].stats = br.ctx().stats;
     });

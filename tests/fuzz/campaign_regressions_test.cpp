@@ -260,4 +260,65 @@ TEST(FuzzRegressionDeathTest, EmbeddedCycleGeneratorDoesNotCrash) {
     EXPECT_EXIT(make("2.404", "0.2151", 525968), ::testing::ExitedWithCode(0), "");
 }
 
+// Campaign seed 21 (--images), case 653 (helix, view special:ray-through-vertex): the pixel ray
+// passes exactly through vertex 3 in a plane that supports the tetrahedron there (not a face
+// plane), so it only touches the cell (SPEC §2). The top-left perturbation gave the renderer an
+// entry and an exit triangle, and the exit's plane, nearly parallel to the ray, a hit 0.84 away:
+// a segment the oracle ("ties are grazes") does not have, 0.074 off. The renderer now decides
+// exactly whether the entry hit precedes the exit hit. Shrunk: one tetrahedron, one pixel.
+TEST(FuzzRegression, RayThroughAVertexOnlyTouchesTheCell) {
+    Mesh m;
+    m.points = {
+        {0x1.1cc8a99af544cp+0, -0x1.1cc8a99af5459p+0, 0x1.057d86660310dp-1},
+        {0x1.92bec33301886p+0, -0x1.bc40ec19c536ep-51, 0x1.a57d86660310dp-1},
+        {0x1.92bec33301886p+0, -0x1.bc40ec19c536ep-51, 0x1.ad413cccfe77ap+0},
+        {0x1.36a09e667f3bdp+1, -0x1.56a450551d649p-50, 0x1.ad413cccfe77ap+0},
+    };
+    m.point_scalars = {0x1.faae6f0b71ab2p-3, 0x1.5ef6aa6583d78p-3, 0x1.5ef6aa6583d78p-3, 0x1.5ef6aa6583d78p-3};
+    m.scalar_name = "scalar";
+    m.add_cell(CellType::tetra, {0, 1, 2, 3});
+    View v;
+    v.width = 1, v.height = 1;
+    v.eye = {0x1.b6a09e667f3bdp+1, -0x1.56a450551d649p-50, 0x1.ad413cccfe77ap+0}, v.target = {0x1.36a09e667f3bdp+1, -0x1.56a450551d649p-50, 0x1.ad413cccfe77ap+0};
+    v.up = {0x0p+0, 0x0p+0, 0x1p+0};
+    v.fovy_deg = 0x1.ep+5;
+    PixelLists lists;
+    ImageError e = render_against_oracle(m, v, &lists);
+    EXPECT_TRUE(lists.pixel(0, 0).empty());
+    EXPECT_EQ(e.differing, 0) << "max " << e.max_abs;
+}
+
+// Campaign seed 21 (--images), case 2776 (slabs offset by 1e9, view special:lattice-vertices):
+// the ray of pixel (16, 15) passes exactly through the edge where cell 1 exits and cell 0
+// enters; cell 0's entry triangle is nearly edge-on, and its double hit lies 0.38 before cell
+// 1's exit. The oracle repairs such rounding by raising the farther segment's entry to the
+// nearer one's exit; the renderer, compositing cell by cell, integrated the overlap (0.125 off).
+// It now defers each pixel's segment until the next nearer one arrives and repairs it the same
+// way. Shrunk: two tetrahedra.
+TEST(FuzzRegression, RoundingMisorderedEndsAreRepairedAsTheOracleDoes) {
+    Mesh m;
+    m.points = {
+        {-0x1.dcd64fff75335p+29, 0x1.685f36003b132p-1, 0x1.2133333333333p+8},
+        {-0x1.dcd64fff75335p+29, 0x1.685f36003b134p-1, 0x1.2233333333333p+8},
+        {-0x1.dcd65005a17cep+29, 0x1.159954e53127p-4, 0x1.2233333333333p+8},
+        {-0x1.dcd64ffa5e832p+29, -0x1.159954e53127p-4, 0x1.2233333333333p+8},
+        {-0x1.dcd650008accbp+29, -0x1.685f36003b134p-1, 0x1.2233333333333p+8},
+        {-0x1.dcd650008accbp+29, -0x1.685f36003b132p-1, 0x1.2333333333333p+8},
+    };
+    m.point_scalars = {0x1.5912239c0efcdp-1, 0x1.6c6ce2bd293bcp-1, 0x1.8657923b8ee22p-1, 0x1.4263d43e4cb4dp-1, 0x1.001910c0182fep-1, 0x1.32997edcd6b7ep-4};
+    m.scalar_name = "scalar";
+    m.add_cell(CellType::tetra, {0, 1, 2, 4});
+    m.add_cell(CellType::tetra, {1, 4, 3, 5});
+    View v;
+    v.width = 32, v.height = 32;
+    v.eye = {-0x1.dcd65001p+29, -0x1p-3, 0x1p+31}, v.target = {-0x1.dcd65001p+29, -0x1p-3, 0x1p+30};
+    v.up = {0x0p+0, 0x1p+0, 0x0p+0};
+    v.projection = Projection::orthographic, v.ortho_height = 0x1p+3;
+    PixelLists lists;
+    ImageError e = render_against_oracle(m, v, &lists);
+    ASSERT_EQ(lists.pixel(16, 15).size(), 2u);
+    EXPECT_EQ(lists.pixel(16, 15)[1].t_in, lists.pixel(16, 15)[0].t_out);
+    EXPECT_EQ(e.differing, 0) << "max " << e.max_abs;
+}
+
 #endif
