@@ -10,6 +10,7 @@
 #include "oracle/embree_scene.h"
 
 #include <algorithm>
+#include <limits>
 #include <atomic>
 
 namespace vo {
@@ -59,7 +60,7 @@ bool exact_less(const EndGeometry& g, const RawSegment& a, const RawSegment& b, 
 
 // Sorts one pixel's segments by exact depth: a double sort, verified pair by pair exactly
 // (consecutive segments must be disjoint), repaired by an exact insertion sort when not.
-// Approximate t values that rounding left out of order are then raised (counted).
+// Approximate t values that rounding left out of order are then lowered (counted).
 void order_pixel(const EndGeometry& g, const RayFrame& f, std::vector<RawSegment>& s,
                  ExactContext& ctx, OracleStats& st) {
     std::sort(s.begin(), s.end(), [](const RawSegment& a, const RawSegment& b) {
@@ -79,15 +80,19 @@ void order_pixel(const EndGeometry& g, const RayFrame& f, std::vector<RawSegment
             st.overlapping_pairs += disjoint[k] ? 0 : 1;
         }
     }
-    for (std::size_t k = 0; k < s.size(); ++k) {
-        if (k > 0 && disjoint[k] && s[k].t_in < s[k - 1].t_out) {
-            s[k].t_in = s[k - 1].t_out;
+    // Far to near: a segment ends no later than the farther one begins, and begins no later
+    // than it ends. The renderer, compositing back to front, replays exactly this.
+    double front = std::numeric_limits<double>::infinity();
+    for (std::size_t k = s.size(); k-- > 0;) {
+        if (k + 1 < s.size() && disjoint[k + 1] && s[k].t_out > front) {
+            s[k].t_out = front;
             ++st.rounding_clamps;
         }
-        if (s[k].t_out < s[k].t_in) {
-            s[k].t_out = s[k].t_in;
+        if (s[k].t_in > s[k].t_out) {
+            s[k].t_in = s[k].t_out;
             ++st.rounding_clamps;
         }
+        front = s[k].t_in;
     }
 }
 

@@ -75,7 +75,7 @@ struct OracleStats {
     std::uint64_t eye_clipped = 0;       // segments starting at the eye (t = 0)
     std::uint64_t general_tests = 0;     // cell tests by the general (non-convex) algorithm
     std::uint64_t depth_fixes = 0;       // pixels whose double sort the exact order corrected
-    std::uint64_t rounding_clamps = 0;   // approximate t raised to keep the list monotone
+    std::uint64_t rounding_clamps = 0;   // approximate t lowered to keep the list monotone
     std::uint64_t overlapping_pairs = 0; // exactly overlapping segments (invalid mesh)
     std::uint64_t winding_inconsistent = 0; // general algorithm: open cell surface seen
     ExactStats exact;                       // predicate adjudications (filter failures) per kind

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/check.h"
 #include "core/error.h"
@@ -42,8 +43,7 @@ struct Accum {
     std::vector<double> exit_depth, exit_err;  // the scan's plane depth of the exit and its bound
     std::vector<int32_t> exit_tri;             // the exit's index in the cell's triangle list
     std::vector<int32_t> stamp;  // cell whose exit is stored at the pixel
-    std::vector<double> pending; // emission-absorption: t_in, t_out, s_in, s_out of the segment
-    std::vector<uint8_t> has_pending;  // not yet composited (see BandRenderer::defer)
+    std::vector<double> front;   // emission-absorption: t_in of the last segment composited
     std::size_t px(int i, int j) const { return static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i); }
 };
 
@@ -80,7 +80,6 @@ public:
     }
 
     void draw(int32_t cell);
-    void flush();
     RenderStats& stats() { return stats_; }
     ExactContext& ctx() { return ctx_; }
 
@@ -105,7 +104,6 @@ private:
     const CellTri* triangle_through_eye();
     bool ray_in_supporting_plane(int i, int j);
     bool strictly_ordered(const CellTri& entry, const PixelHit& in, std::size_t p, int i, int j);
-    void defer(std::size_t p, double dir_len, const double seg[4]);
     void composite(std::size_t p, double dir_len, double t_in, double t_out, double s_in, double s_out);
 
     const Topology& topo_;
@@ -193,10 +191,7 @@ void BandRenderer::segment(int32_t, int i, int j, double t_in, double s_in, doub
     if (ray_in_supporting_plane(i, j)) return;  // a graze: the ray misses the interior
     Ray r = grid_.ray(i, j);
     std::size_t p = acc_.px(i, j);
-    if (opt_.mode == RenderMode::emission_absorption) {
-        const double seg[4] = {t_in, t_out, s_in, s_out};
-        return defer(p, length(r.dir), seg);
-    }
+    if (opt_.mode == RenderMode::emission_absorption) return composite(p, length(r.dir), t_in, t_out, s_in, s_out);
     double len = (t_out - t_in) * length(r.dir);
     if (!(len > 0)) return;  // a graze: zero contribution
     ++stats_.fragments;
@@ -210,42 +205,22 @@ void BandRenderer::segment(int32_t, int i, int j, double t_in, double s_in, doub
 }
 
 // The oracle's repair of rounding (oracle/oracle.cpp, order_pixel), replayed back to front: a
-// pixel's segment is composited when the next nearer one arrives, its entry raised to that
-// one's exit when rounding left the two out of order (ill-conditioned hits at edges: fuzz
-// campaign seed 21), or by flush() at the end. Bit-identical to the oracle's image for a
-// correct order, except where a segment is raised past its own exit by its nearer neighbour and
-// then raises the next (three misordered ends in a row; none seen).
-void BandRenderer::defer(std::size_t p, double dir_len, const double seg[4]) {
-    double* q = &acc_.pending[4 * p];
-    if (acc_.has_pending[p]) {
-        const double near_exit = std::max(seg[1], seg[0]);
-        composite(p, dir_len, std::max(q[0], near_exit), q[1], q[2], q[3]);
-    }
-    for (int k = 0; k < 4; ++k) q[k] = seg[k];
-    acc_.has_pending[p] = 1;
-}
-
+// segment ends no later than the farther segment composited before it begins, and begins no
+// later than it ends. Where a ray passes exactly through an edge whose triangle is nearly
+// parallel to the ray, rounding can put a hit far out of order (fuzz campaign seed 21: 0.38
+// along the ray); without the repair the renderer integrated the overlap. Bit-identical to the
+// oracle's image for a correct order.
 void BandRenderer::composite(std::size_t p, double dir_len, double t_in, double t_out, double s_in, double s_out) {
-    double len = (std::max(t_out, t_in) - t_in) * dir_len;
+    t_out = std::min(t_out, acc_.front[p]);
+    t_in = std::min(t_in, t_out);
+    acc_.front[p] = t_in;
+    double len = (t_out - t_in) * dir_len;
     if (!(len > 0)) return;  // a graze: zero contribution
     ++stats_.fragments;
     SegmentRGBA seg = opt_.integrator(tf_, s_in, s_out, len);
     double* a = &acc_.ea[4 * p];
     SegmentRGBA dst = over(seg, {a[0], a[1], a[2], a[3]});  // back to front
     a[0] = dst.r, a[1] = dst.g, a[2] = dst.b, a[3] = dst.a;
-}
-
-// Composites the nearest segment of every pixel of the band.
-void BandRenderer::flush() {
-    if (opt_.mode != RenderMode::emission_absorption) return;
-    for (int j = band_.y0; j <= band_.y1; ++j)
-        for (int i = band_.x0; i <= band_.x1; ++i) {
-            std::size_t p = acc_.px(i, j);
-            if (!acc_.has_pending[p]) continue;
-            const double* q = &acc_.pending[4 * p];
-            composite(p, length(grid_.ray(i, j).dir), q[0], q[1], q[2], q[3]);
-            acc_.has_pending[p] = 0;
-        }
 }
 
 // Cells around the eye (no front-facing triangle): each exit pairs with the eye at t = 0; the
@@ -428,7 +403,7 @@ Image Renderer::render(const Camera& cam, const TransferFunction& tf, const std:
     const auto npx = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
     if (opt.mode == RenderMode::emission_absorption) {
         acc.ea.assign(4 * npx, 0.0);
-        acc.pending.assign(4 * npx, 0.0), acc.has_pending.assign(npx, 0);
+        acc.front.assign(npx, std::numeric_limits<double>::infinity());
     }
     if (opt.mode == RenderMode::xray) acc.xray.assign(4 * npx, 0.0);
     if (opt.mode == RenderMode::mip) acc.maxs.assign(npx, -1e301);
@@ -444,7 +419,6 @@ Image Renderer::render(const Camera& cam, const TransferFunction& tf, const std:
         BandRenderer br(topo_, grid, tf, opt, in_facing, ex_facing, band, acc);
         const std::size_t n = topo_.num_cells();
         for (std::size_t k = 0; k < n; ++k) br.draw(order ? (*order)[k] : static_cast<int32_t>(k));
-        br.flush();
         part[t] = br.stats();
         part_ctx[t].stats = br.ctx().stats;
     });

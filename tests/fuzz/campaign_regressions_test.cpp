@@ -291,10 +291,10 @@ TEST(FuzzRegression, RayThroughAVertexOnlyTouchesTheCell) {
 // Campaign seed 21 (--images), case 2776 (slabs offset by 1e9, view special:lattice-vertices):
 // the ray of pixel (16, 15) passes exactly through the edge where cell 1 exits and cell 0
 // enters; cell 0's entry triangle is nearly edge-on, and its double hit lies 0.38 before cell
-// 1's exit. The oracle repairs such rounding by raising the farther segment's entry to the
+// 1's exit. The oracle repaired such rounding by raising the farther segment's entry to the
 // nearer one's exit; the renderer, compositing cell by cell, integrated the overlap (0.125 off).
-// It now defers each pixel's segment until the next nearer one arrives and repairs it the same
-// way. Shrunk: two tetrahedra.
+// Both now lower the nearer segment's exit to the farther one's entry, far to near, which the
+// renderer replays exactly back to front. Shrunk: two tetrahedra.
 TEST(FuzzRegression, RoundingMisorderedEndsAreRepairedAsTheOracleDoes) {
     Mesh m;
     m.points = {
@@ -318,6 +318,40 @@ TEST(FuzzRegression, RoundingMisorderedEndsAreRepairedAsTheOracleDoes) {
     ImageError e = render_against_oracle(m, v, &lists);
     ASSERT_EQ(lists.pixel(16, 15).size(), 2u);
     EXPECT_EQ(lists.pixel(16, 15)[1].t_in, lists.pixel(16, 15)[0].t_out);
+    EXPECT_EQ(e.differing, 0) << "max " << e.max_abs;
+}
+
+// Campaign seed 22 (--images), case 2226 (helix, view special:ray-through-vertex, the eye 1e-14
+// from a vertex): three misordered ends in a row at pixel (3, 13), where cell 1's raw segment
+// lies inside cell 0's and cell 2 begins inside both. The first repair (raise each entry to the
+// nearer exit) depended on every nearer segment, which a renderer compositing back to front
+// cannot know (4e-17 off); the far-to-near rule depends only on what was composited before.
+// Shrunk: three tetrahedra.
+TEST(FuzzRegression, ThreeMisorderedEndsAreRepairedAsTheOracleDoes) {
+    Mesh m;
+    m.points = {
+        {-0x1.16280b347608fp+1, 0x1.16280b347609dp+1, 0x1.057d86660310dp-1},
+        {-0x1.895f619980c43p+1, 0x1.0f326846d4754p-49, 0x1.a57d86660310dp-1},
+        {-0x1.895f619980c43p+1, 0x1.0f326846d4754p-49, 0x1.ad413cccfe77ap+0},
+        {-0x1.f6a09e667f3bdp+1, 0x1.5a84d0b3eb8acp-49, 0x1.a57d86660310dp-1},
+        {-0x1.f6a09e667f3bdp+1, 0x1.5a84d0b3eb8acp-49, 0x1.ad413cccfe77ap+0},
+        {-0x1.636948017480fp+1, -0x1.6369480174811p+1, 0x1.fd413cccfe77ap+0},
+    };
+    m.point_scalars = {0x1.661ac3e1995dp-1, 0x1.4f8938fc1287bp-1, 0x1.4f8938fc1287bp-1, 0x1.4f8938fc1287bp-1, 0x1.4f8938fc1287bp-1, 0x1.738d5ec068472p-1};
+    m.scalar_name = "scalar";
+    m.add_cell(CellType::tetra, {0, 3, 1, 4});
+    m.add_cell(CellType::tetra, {1, 2, 4, 5});
+    m.add_cell(CellType::tetra, {1, 4, 3, 5});
+    View v;
+    v.width = 17, v.height = 17;
+    v.eye = {-0x1.f6a09e667f3bdp+1, 0x1.56a1342cfae2bp-47, 0x1.ad413cccfe77ap+0}, v.target = {-0x1.f6a09e667f3bdp+1, 0x1.5a84d0b3eb8acp-49, 0x1.ad413cccfe77ap+0};
+    v.up = {0x0p+0, 0x0p+0, 0x1p+0};
+    v.fovy_deg = 0x1.ep+5;
+    PixelLists lists;
+    ImageError e = render_against_oracle(m, v, &lists);
+    const auto& px = lists.pixel(3, 13);
+    ASSERT_EQ(px.size(), 3u);
+    for (std::size_t k = 0; k + 1 < px.size(); ++k) EXPECT_LE(px[k].t_out, px[k + 1].t_in);
     EXPECT_EQ(e.differing, 0) << "max " << e.max_abs;
 }
 
