@@ -1,14 +1,14 @@
 #pragma once
 // The benchmark scenes, built once per process and shared by the benchmarks: the paper's
 // stand-ins (section 5.2: slabs 50x50x100 with K gaps; Table 1: helix at 0.45M, 1M, 1.5M cells).
-#include <map>
-#include <memory>
-#include <string>
-
 #include "families/helix.h"
 #include "families/slabs.h"
 #include "mesh/topology.h"
 #include "view/view.h"
+
+#include <map>
+#include <memory>
+#include <string>
 
 namespace vo::bench {
 
@@ -19,13 +19,14 @@ struct Scene {
 
 inline const Scene& slabs_scene(int gaps, int nx = 50, int ny = 50, int nz = 100) {
     static std::map<std::string, std::unique_ptr<Scene>> cache;
-    std::string key = std::to_string(gaps) + ":" + std::to_string(nx) + "x" + std::to_string(ny) + "x" + std::to_string(nz);
+    std::string key = std::to_string(gaps) + ":" + std::to_string(nx) + "x" + std::to_string(ny) +
+                      "x" + std::to_string(nz);
     auto& s = cache[key];
     if (!s) {
         s = std::make_unique<Scene>();
         families::SlabsParams p;
         p.nx = nx, p.ny = ny, p.nz = nz, p.gaps = gaps;
-        p.rx = 45, p.ry = 45;  // the paper's Fig. 13 orientation
+        p.rx = 45, p.ry = 45; // the paper's Fig. 13 orientation
         s->mesh = families::make_slabs(p);
         s->topo = std::make_unique<Topology>(s->mesh);
     }
@@ -50,4 +51,4 @@ inline View scene_view(const Mesh& m, int size) {
     return framed_view(m.bounds(), {0.3, 0.5, -0.8}, size, size, Projection::perspective);
 }
 
-}  // namespace vo::bench
+} // namespace vo::bench

@@ -2,10 +2,10 @@
 // cells per second at 1024x1024 for the 1.5M-cell slabs (50 gaps) and the ~1M-cell helix, on
 // one and two threads; growth with n (helix 0.45M, 1M, 1.5M) and with a (slabs 0..95 gaps).
 // Counters are per sort; wall time is the benchmark's own.
-#include <benchmark/benchmark.h>
-
 #include "scenes.h"
 #include "sort/sxmpvo.h"
+
+#include <benchmark/benchmark.h>
 
 namespace {
 
@@ -18,14 +18,16 @@ void report(benchmark::State& state, const SortResult& r) {
     state.counters["a"] = static_cast<double>(s.a);
     state.counters["wh"] = static_cast<double>(s.wh);
     state.counters["pn"] = static_cast<double>(s.pn_relations);
-    state.counters["head_pct"] = s.a ? 100.0 * static_cast<double>(s.head_insertions) / static_cast<double>(s.a) : 100.0;
+    state.counters["head_pct"] =
+        s.a ? 100.0 * static_cast<double>(s.head_insertions) / static_cast<double>(s.a) : 100.0;
     state.counters["I_ms"] = 1e3 * s.times.arrows;
     state.counters["II_ms"] = 1e3 * s.times.exterior;
     state.counters["III_ms"] = 1e3 * s.times.abuffer;
     state.counters["IV_ms"] = 1e3 * s.times.dfs;
     state.counters["peak_MB"] = static_cast<double>(s.peak_bytes) / 1e6;
     state.counters["exact"] = static_cast<double>(s.exact.total());
-    state.counters["cells_per_s"] = benchmark::Counter(static_cast<double>(s.n), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["cells_per_s"] =
+        benchmark::Counter(static_cast<double>(s.n), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void run(benchmark::State& state, const bench::Scene& scene, int size, unsigned threads) {
@@ -39,25 +41,41 @@ void run(benchmark::State& state, const bench::Scene& scene, int size, unsigned 
         benchmark::DoNotOptimize(r.order.data());
     }
     report(state, r);
-    state.counters["mesh_MB"] = static_cast<double>(scene.mesh.memory_bytes() + scene.topo->memory_bytes()) / 1e6;
+    state.counters["mesh_MB"] =
+        static_cast<double>(scene.mesh.memory_bytes() + scene.topo->memory_bytes()) / 1e6;
 }
 
 void BM_SlabsGaps(benchmark::State& state) {
-    run(state, bench::slabs_scene(static_cast<int>(state.range(0))), static_cast<int>(state.range(1)),
-        static_cast<unsigned>(state.range(2)));
+    run(state, bench::slabs_scene(static_cast<int>(state.range(0))),
+        static_cast<int>(state.range(1)), static_cast<unsigned>(state.range(2)));
 }
 void BM_Helix(benchmark::State& state) {
-    run(state, bench::helix_scene(state.range(0)), static_cast<int>(state.range(1)), static_cast<unsigned>(state.range(2)));
+    run(state, bench::helix_scene(state.range(0)), static_cast<int>(state.range(1)),
+        static_cast<unsigned>(state.range(2)));
 }
 
-}  // namespace
+} // namespace
 
 // The scenes at 1024x1024, one and two threads.
-BENCHMARK(BM_SlabsGaps)->Args({50, 1024, 1})->Args({50, 1024, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Helix)->Args({1000000, 1024, 1})->Args({1000000, 1024, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SlabsGaps)
+    ->Args({50, 1024, 1})
+    ->Args({50, 1024, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_Helix)
+    ->Args({1000000, 1024, 1})
+    ->Args({1000000, 1024, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 // Growth with n (Fig. 9) and with the exterior area a (Fig. 11, 375x450 in the paper).
-BENCHMARK(BM_Helix)->Args({450000, 1024, 1})->Args({1500000, 1024, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_SlabsGaps)->Unit(benchmark::kMillisecond)->UseRealTime()
+BENCHMARK(BM_Helix)
+    ->Args({450000, 1024, 1})
+    ->Args({1500000, 1024, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_SlabsGaps)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->Apply([](benchmark::internal::Benchmark* b) {
         for (int g = 0; g <= 95; g += 19) b->Args({g, 450, 1});
     });

@@ -10,8 +10,8 @@
 #include "oracle/embree_scene.h"
 
 #include <algorithm>
-#include <limits>
 #include <atomic>
+#include <limits>
 
 namespace vo {
 

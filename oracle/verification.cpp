@@ -30,4 +30,4 @@ VerifyResult verify_order(const Oracle& oracle, const Renderer& renderer, const 
     return res;
 }
 
-}  // namespace vo
+} // namespace vo

@@ -2,22 +2,22 @@
 // One verification of an order for one view (what `visorder verify` and the fuzz campaigns run):
 // the oracle's exact pixel lists, the order's violations against them, and the software
 // renderer's image in that order against the oracle's reference image.
-#include <cstdint>
-#include <vector>
-
 #include "oracle/oracle.h"
 #include "oracle/verify.h"
 #include "render/image.h"
 #include "render/renderer.h"
 
+#include <cstdint>
+#include <vector>
+
 namespace vo {
 
 struct VerifyOptions {
     unsigned threads = 1;
-    bool images = true;             // render and compare images (false: violations only)
-    bool keep_images = false;       // keep both images in the result
-    Integrator integrator;          // exact by default
-    std::size_t max_examples = 10;  // violations listed
+    bool images = true;            // render and compare images (false: violations only)
+    bool keep_images = false;      // keep both images in the result
+    Integrator integrator;         // exact by default
+    std::size_t max_examples = 10; // violations listed
 };
 
 struct VerifyTimes {
@@ -25,10 +25,10 @@ struct VerifyTimes {
 };
 
 struct VerifyResult {
-    OrderCheck order;       // exact, given the exact lists
-    ImageError image;       // renderer in this order vs oracle (when images)
+    OrderCheck order; // exact, given the exact lists
+    ImageError image; // renderer in this order vs oracle (when images)
     bool images = false;
-    Image rendered, reference;  // when keep_images
+    Image rendered, reference; // when keep_images
     OracleStats oracle;
     RenderStats render;
     VerifyTimes times;
@@ -41,4 +41,4 @@ VerifyResult verify_order(const Oracle& oracle, const Renderer& renderer, const 
                           const std::vector<int32_t>& order, const TransferFunction& tf,
                           const VerifyOptions& opt);
 
-}  // namespace vo
+} // namespace vo

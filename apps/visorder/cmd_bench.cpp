@@ -2,8 +2,8 @@
 #ifdef VISORDER_WITH_ORACLE
 #include "bench_report.h"
 #include "common.h"
-#include "core/file_io.h"
 #include "core/error.h"
+#include "core/file_io.h"
 #include "core/timer.h"
 #include "format.h"
 #include "image_out.h"
@@ -141,7 +141,9 @@ std::vector<BenchViewCase> bench_views(const Args& args, const Bounds3& bounds) 
     return out;
 }
 
-void write_text_file(const std::string& path, const std::string& text) { write_file_atomically(path, text); }
+void write_text_file(const std::string& path, const std::string& text) {
+    write_file_atomically(path, text);
+}
 
 void write_out_dir(const std::string& dir, const std::string& csv, const BenchWorst& worst) {
     std::filesystem::create_directories(dir);

@@ -3,6 +3,7 @@
 #ifdef VISORDER_WITH_ORACLE
 #include "common.h"
 #include "core/error.h"
+#include "core/file_io.h"
 #include "core/timer.h"
 #include "format.h"
 #include "image_out.h"
@@ -12,10 +13,8 @@
 #include "tf_arg.h"
 #include "view_arg.h"
 
-#include <sstream>
-
-#include "core/file_io.h"
 #include <ostream>
+#include <sstream>
 
 namespace vo::cli {
 
@@ -43,19 +42,26 @@ void write_lists_csv(const PixelLists& lists, const Mesh& mesh, const std::strin
     for (int j = 0; j < lists.height; ++j)
         for (int i = 0; i < lists.width; ++i)
             for (const CellSegment& s : lists.pixel(i, j))
-                out << i << ',' << j << ',' << mesh.file_id(static_cast<std::size_t>(s.cell)) << ',' << s.t_in << ','
-                    << s.t_out << ',' << s.s_in << ',' << s.s_out << '\n';
+                out << i << ',' << j << ',' << mesh.file_id(static_cast<std::size_t>(s.cell)) << ','
+                    << s.t_in << ',' << s.t_out << ',' << s.s_in << ',' << s.s_out << '\n';
     write_file_atomically(path, out.str());
 }
 
 int run_oracle(const std::vector<std::string>& argv, Io& io) {
     Args args("oracle", argv,
-              {{"view", true}, {"out", true}, {"lists", true}, {"tf", true}, {"threads", true},
-               {"size", true}, {"scalar", true}, {"json", false}});
+              {{"view", true},
+               {"out", true},
+               {"lists", true},
+               {"tf", true},
+               {"threads", true},
+               {"size", true},
+               {"scalar", true},
+               {"json", false}});
     const std::string& path = args.positional(0, "MESH");
     args.expect_positionals(1);
     if (!args.value("view")) throw UsageError("oracle: missing --view V");
-    if (!args.value("out") && !args.value("lists")) throw UsageError("oracle: give --out IMG and/or --lists FILE");
+    if (!args.value("out") && !args.value("lists"))
+        throw UsageError("oracle: give --out IMG and/or --lists FILE");
     if (args.value("out")) check_image_path(*args.value("out"), "oracle");
     unsigned threads = threads_option(args);
     ViewArg view_arg(*args.value("view"), "oracle");
@@ -84,17 +90,23 @@ int run_oracle(const std::vector<std::string>& argv, Io& io) {
         write_view(w, view);
         w.key("stats");
         write_json(w, lists.stats);
-        w.key("times_s").begin_object().field("read", read_s).field("topology", topo_s).field("build", build_s);
+        w.key("times_s")
+            .begin_object()
+            .field("read", read_s)
+            .field("topology", topo_s)
+            .field("build", build_s);
         w.field("trace", trace_s).field("write", image_s).end_object();
         w.end_object();
         emit_json(io, w);
     } else {
         const OracleStats& s = lists.stats;
-        io.out << "oracle " << path << ": " << view.width << "x" << view.height << " " << to_string(view.projection)
-               << ", " << plural(threads, "thread", "threads") << "\n";
+        io.out << "oracle " << path << ": " << view.width << "x" << view.height << " "
+               << to_string(view.projection) << ", " << plural(threads, "thread", "threads")
+               << "\n";
         io.out << row("rays", group(static_cast<int64_t>(s.rays)));
         io.out << row("segments", group(static_cast<int64_t>(s.segments)) + " (" +
-                                      group(static_cast<int64_t>(s.candidates)) + " candidate cells)");
+                                      group(static_cast<int64_t>(s.candidates)) +
+                                      " candidate cells)");
         io.out << row("edge/vertex rays", group(static_cast<int64_t>(s.edge_vertex)));
         io.out << row("grazes rejected", group(static_cast<int64_t>(s.grazes)));
         io.out << row("exact adjudications", group(static_cast<int64_t>(s.exact.total())));
@@ -105,8 +117,8 @@ int run_oracle(const std::vector<std::string>& argv, Io& io) {
     return 0;
 }
 
-const CommandRegistrar kOracle({"oracle", "the exact ray-per-pixel reference image and cell lists", kHelp, 45,
-                                run_oracle});
+const CommandRegistrar kOracle({"oracle", "the exact ray-per-pixel reference image and cell lists",
+                                kHelp, 45, run_oracle});
 
 } // namespace
 

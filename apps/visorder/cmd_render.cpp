@@ -52,13 +52,24 @@ examples:
   visorder render mesh.vtk --view auto --mode xray --out xray.png
 )HELP";
 
-float parse_component(const std::string& s) { return static_cast<float>(parse_real(s, "render: --background", 0, 1)); }
+float parse_component(const std::string& s) {
+    return static_cast<float>(parse_real(s, "render: --background", 0, 1));
+}
 
 int run_render(const std::vector<std::string>& argv, Io& io) {
     Args args("render", argv,
-              {{"view", true}, {"out", true}, {"tf", true}, {"mode", true}, {"integrator", true},
-               {"sorter", true}, {"order", true}, {"threads", true}, {"size", true},
-               {"background", true}, {"scalar", true}, {"json", false}});
+              {{"view", true},
+               {"out", true},
+               {"tf", true},
+               {"mode", true},
+               {"integrator", true},
+               {"sorter", true},
+               {"order", true},
+               {"threads", true},
+               {"size", true},
+               {"background", true},
+               {"scalar", true},
+               {"json", false}});
     const std::string& path = args.positional(0, "MESH (the mesh to render)");
     args.expect_positionals(1);
     if (!args.value("view")) throw UsageError("render: missing --view V");
@@ -71,8 +82,10 @@ int run_render(const std::vector<std::string>& argv, Io& io) {
     opt.threads = threads_option(args);
     opt.integrator = Integrator::parse(args.value("integrator").value_or("exact"), "--integrator");
     if (!needs_order(opt.mode) && (args.value("sorter") || args.value("order")))
-        throw UsageError("render: --mode " + std::string(to_string(opt.mode)) + " needs no order: drop --sorter/--order");
-    std::string sorter_name = needs_order(opt.mode) && !args.value("order") ? checked_sorter_name(args) : "";
+        throw UsageError("render: --mode " + std::string(to_string(opt.mode)) +
+                         " needs no order: drop --sorter/--order");
+    std::string sorter_name =
+        needs_order(opt.mode) && !args.value("order") ? checked_sorter_name(args) : "";
     float bg[3] = {0, 0, 0};
     if (auto b = args.value("background")) {
         Vec3 c = parse_vec3(*b, "render: --background");
@@ -82,7 +95,8 @@ int run_render(const std::vector<std::string>& argv, Io& io) {
     ViewArg view_arg(*args.value("view"), "render");
     double read_s = 0;
     Mesh mesh = load_mesh(path, args.value("scalar").value_or(""), io, read_s);
-    if (mesh.point_scalars.empty()) io.err << "visorder: " << path << ": no scalar field: rendering a constant field\n";
+    if (mesh.point_scalars.empty())
+        io.err << "visorder: " << path << ": no scalar field: rendering a constant field\n";
     TransferFunction tf = resolve_tf(args.value("tf").value_or("default"), mesh, "render");
     View view = view_arg.resolve(mesh.bounds(), size_option(args));
     Camera cam(view, view_arg.label());
@@ -108,37 +122,54 @@ int run_render(const std::vector<std::string>& argv, Io& io) {
     if (args.flag("json")) {
         JsonWriter w;
         w.begin_object().field("mesh", path).field("out", out).field("mode", to_string(opt.mode));
-        w.field("integrator", opt.integrator.name()).field("order", args.value("order").value_or(sorter_name));
+        w.field("integrator", opt.integrator.name())
+            .field("order", args.value("order").value_or(sorter_name));
         w.key("view");
         write_view(w, view);
-        w.field("fragments", st.fragments).field("eye_segments", st.eye_segments).field("unpaired", st.unpaired);
+        w.field("fragments", st.fragments)
+            .field("eye_segments", st.eye_segments)
+            .field("unpaired", st.unpaired);
         w.field("cyclic", cyclic).field("exact_fallbacks", st.exact.total());
-        w.key("times_s").begin_object().field("read", read_s).field("topology", topo_s).field("sort", sort_s);
+        w.key("times_s")
+            .begin_object()
+            .field("read", read_s)
+            .field("topology", topo_s)
+            .field("sort", sort_s);
         w.field("render", render_s).end_object();
-        w.field("fragments_per_s", render_s > 0 ? static_cast<double>(st.fragments) / render_s : 0.0);
+        w.field("fragments_per_s",
+                render_s > 0 ? static_cast<double>(st.fragments) / render_s : 0.0);
         w.end_object();
         emit_json(io, w);
     } else {
-        io.out << "render " << path << ": " << view.width << "x" << view.height << " " << to_string(view.projection)
-               << ", " << to_string(opt.mode) << ", integrator " << opt.integrator.name() << "\n";
-        io.out << row("order", args.value("order") ? *args.value("order")
-                                                    : (needs_order(opt.mode) ? sorter_name : std::string("none needed")));
+        io.out << "render " << path << ": " << view.width << "x" << view.height << " "
+               << to_string(view.projection) << ", " << to_string(opt.mode) << ", integrator "
+               << opt.integrator.name() << "\n";
+        io.out << row("order",
+                      args.value("order")
+                          ? *args.value("order")
+                          : (needs_order(opt.mode) ? sorter_name : std::string("none needed")));
         io.out << row("read, topology", format_seconds(read_s) + ", " + format_seconds(topo_s));
-        if (needs_order(opt.mode)) io.out << row("sort", format_seconds(sort_s) + (cyclic ? " (CYCLIC view)" : ""));
-        io.out << row("render", format_seconds(render_s) + ", " + group(st.fragments) + " fragments (" +
-                                    format_real(render_s > 0 ? static_cast<double>(st.fragments) / render_s / 1e6 : 0.0) +
-                                    " M/s)");
+        if (needs_order(opt.mode))
+            io.out << row("sort", format_seconds(sort_s) + (cyclic ? " (CYCLIC view)" : ""));
+        io.out << row("render",
+                      format_seconds(render_s) + ", " + group(st.fragments) + " fragments (" +
+                          format_real(render_s > 0
+                                          ? static_cast<double>(st.fragments) / render_s / 1e6
+                                          : 0.0) +
+                          " M/s)");
         io.out << row("exact fallbacks", group(static_cast<int64_t>(st.exact.total())));
         io.out << "  wrote " << out << "\n";
     }
     if (cyclic) {
-        io.err << "visorder: render: the view is cyclic: no order is image-space correct; see visorder cycles\n";
+        io.err << "visorder: render: the view is cyclic: no order is image-space correct; see "
+                  "visorder cycles\n";
         return 1;
     }
     return 0;
 }
 
-const CommandRegistrar kRender({"render", "the software cell-projection volume renderer", kHelp, 40, run_render});
+const CommandRegistrar kRender({"render", "the software cell-projection volume renderer", kHelp, 40,
+                                run_render});
 
 } // namespace
 

@@ -66,8 +66,9 @@ struct VerifyRun {
 std::string violation_text(const Mesh& mesh, const OrderCheck& c) {
     std::ostringstream s;
     for (const OrderViolation& v : c.first)
-        s << "    pixel (" << v.i << ", " << v.j << "): cell " << mesh.file_id(static_cast<std::size_t>(v.near_cell))
-          << " is nearer than cell " << mesh.file_id(static_cast<std::size_t>(v.far_cell)) << " but composited before it\n";
+        s << "    pixel (" << v.i << ", " << v.j << "): cell "
+          << mesh.file_id(static_cast<std::size_t>(v.near_cell)) << " is nearer than cell "
+          << mesh.file_id(static_cast<std::size_t>(v.far_cell)) << " but composited before it\n";
     return s.str();
 }
 
@@ -78,20 +79,28 @@ void write_images(const VerifyResult& r, const std::string& dir) {
     write_image(r.reference, dir + "/oracle.png", bg);
     write_npy(r.rendered, dir + "/render.npy");
     write_npy(r.reference, dir + "/oracle.npy");
-    write_png_rgb8(difference_rgb8(r.rendered, r.reference, r.reference), r.rendered.width, r.rendered.height,
-                   dir + "/diff.png");
+    write_png_rgb8(difference_rgb8(r.rendered, r.reference, r.reference), r.rendered.width,
+                   r.rendered.height, dir + "/diff.png");
 }
 
 void report_json(Io& io, const VerifyRun& run, const Topology& topo, const VerifyResult& r) {
     JsonWriter w;
-    w.begin_object().field("mesh", run.mesh_path).field("order", run.order_label).field("ok", r.ok() && !run.cyclic);
+    w.begin_object()
+        .field("mesh", run.mesh_path)
+        .field("order", run.order_label)
+        .field("ok", r.ok() && !run.cyclic);
     w.key("view");
     write_view(w, run.view);
     w.key("violations");
     write_json(w, r.order);
     if (r.images) {
-        w.key("image_error").begin_object().field("max_abs", r.image.max_abs).field("rmse", r.image.rmse);
-        w.field("pixels_over_1e-5", r.image.over_1e5).field("pixels_differing", r.image.differing).end_object();
+        w.key("image_error")
+            .begin_object()
+            .field("max_abs", r.image.max_abs)
+            .field("rmse", r.image.rmse);
+        w.field("pixels_over_1e-5", r.image.over_1e5)
+            .field("pixels_differing", r.image.differing)
+            .end_object();
     }
     w.field("cyclic", run.cyclic);
     w.key("cycles").begin_array();
@@ -104,8 +113,14 @@ void report_json(Io& io, const VerifyRun& run, const Topology& topo, const Verif
     w.end_array();
     w.key("oracle");
     write_json(w, r.oracle);
-    w.key("times_s").begin_object().field("read", run.read_s).field("topology", run.topo_s).field("sort", run.sort_s);
-    w.field("oracle_build", run.build_s).field("trace", r.times.trace).field("check", r.times.check);
+    w.key("times_s")
+        .begin_object()
+        .field("read", run.read_s)
+        .field("topology", run.topo_s)
+        .field("sort", run.sort_s);
+    w.field("oracle_build", run.build_s)
+        .field("trace", r.times.trace)
+        .field("check", r.times.check);
     w.field("render", r.times.render).field("reference_image", r.times.reference).end_object();
     w.end_object();
     emit_json(io, w);
@@ -113,30 +128,44 @@ void report_json(Io& io, const VerifyRun& run, const Topology& topo, const Verif
 
 void report_text(Io& io, const VerifyRun& run, const Topology& topo, const VerifyResult& r) {
     const View& v = run.view;
-    io.out << "verify " << run.mesh_path << ": " << run.order_label << ", " << v.width << "x" << v.height << " "
-           << to_string(v.projection) << "\n";
+    io.out << "verify " << run.mesh_path << ": " << run.order_label << ", " << v.width << "x"
+           << v.height << " " << to_string(v.projection) << "\n";
     io.out << row("pixels covered", group(r.order.covered_pixels) + " of " + group(r.order.pixels));
     io.out << row("order violations", group(r.order.violating_pixels) + " pixels (" +
                                           group(r.order.violating_pairs) + " segment pairs)");
     io.out << violation_text(topo.mesh(), r.order);
     if (r.images) {
-        io.out << row("image error", "max " + format_real(r.image.max_abs) + ", RMSE " + format_real(r.image.rmse) +
-                                         ", " + group(r.image.over_1e5) + " pixels over 1e-5");
-        io.out << row("bit-identical pixels", group(r.order.pixels - r.image.differing) + " of " + group(r.order.pixels));
+        io.out << row("image error", "max " + format_real(r.image.max_abs) + ", RMSE " +
+                                         format_real(r.image.rmse) + ", " +
+                                         group(r.image.over_1e5) + " pixels over 1e-5");
+        io.out << row("bit-identical pixels",
+                      group(r.order.pixels - r.image.differing) + " of " + group(r.order.pixels));
     }
-    io.out << row("cycles", run.cyclic ? std::to_string(run.cycles.size()) + " reported (see visorder cycles)" : "none");
+    io.out << row("cycles",
+                  run.cyclic ? std::to_string(run.cycles.size()) + " reported (see visorder cycles)"
+                             : "none");
     io.out << row("times", "sort " + format_seconds(run.sort_s) + ", oracle " +
-                               format_seconds(run.build_s + r.times.trace) + ", check " + format_seconds(r.times.check) +
-                               ", render " + format_seconds(r.times.render) + ", reference " +
+                               format_seconds(run.build_s + r.times.trace) + ", check " +
+                               format_seconds(r.times.check) + ", render " +
+                               format_seconds(r.times.render) + ", reference " +
                                format_seconds(r.times.reference));
-    io.out << row("exact adjudications", group(static_cast<int64_t>(r.oracle.exact.total())) + " (oracle)");
+    io.out << row("exact adjudications",
+                  group(static_cast<int64_t>(r.oracle.exact.total())) + " (oracle)");
     io.out << "  " << (r.ok() && !run.cyclic ? "PASS" : "FAIL") << "\n";
 }
 
 int run_verify(const std::vector<std::string>& argv, Io& io) {
     Args args("verify", argv,
-              {{"view", true}, {"sorter", true}, {"order", true}, {"tf", true}, {"threads", true},
-               {"size", true}, {"images", true}, {"no-images", false}, {"junit", true}, {"scalar", true},
+              {{"view", true},
+               {"sorter", true},
+               {"order", true},
+               {"tf", true},
+               {"threads", true},
+               {"size", true},
+               {"images", true},
+               {"no-images", false},
+               {"junit", true},
+               {"scalar", true},
                {"json", false}});
     VerifyRun run;
     run.mesh_path = args.positional(0, "MESH");
@@ -145,7 +174,8 @@ int run_verify(const std::vector<std::string>& argv, Io& io) {
     args.exclusive("sorter", "order");
     args.exclusive("images", "no-images");
     std::string sorter_name = args.value("order") ? "" : checked_sorter_name(args);
-    run.order_label = args.value("order") ? "order " + *args.value("order") : "sorter " + sorter_name;
+    run.order_label =
+        args.value("order") ? "order " + *args.value("order") : "sorter " + sorter_name;
     unsigned threads = threads_option(args);
     ViewArg view_arg(*args.value("view"), "verify");
     Mesh mesh = load_mesh(run.mesh_path, args.value("scalar").value_or(""), io, run.read_s);
@@ -169,17 +199,26 @@ int run_verify(const std::vector<std::string>& argv, Io& io) {
     Renderer renderer(topo);
     run.build_s = clock.lap();
     VerifyOptions vo_opt;
-    vo_opt.threads = threads, vo_opt.images = !args.flag("no-images"), vo_opt.keep_images = args.value("images").has_value();
+    vo_opt.threads = threads, vo_opt.images = !args.flag("no-images"),
+    vo_opt.keep_images = args.value("images").has_value();
     VerifyResult r = verify_order(oracle, renderer, cam, order, tf, vo_opt);
     if (args.value("images")) write_images(r, *args.value("images"));
-    if (args.flag("json")) report_json(io, run, topo, r);
-    else report_text(io, run, topo, r);
+    if (args.flag("json"))
+        report_json(io, run, topo, r);
+    else
+        report_text(io, run, topo, r);
     bool ok = r.ok() && !run.cyclic;
     if (auto junit = args.value("junit")) {
-        JunitCase c{"verify " + run.order_label + " " + view_arg.label(), "visorder.verify",
-                    clock.seconds(), !ok, "", "", false};
+        JunitCase c{"verify " + run.order_label + " " + view_arg.label(),
+                    "visorder.verify",
+                    clock.seconds(),
+                    !ok,
+                    "",
+                    "",
+                    false};
         if (!ok) {
-            c.message = group(r.order.violating_pixels) + " violating pixels" + (run.cyclic ? ", cyclic view" : "");
+            c.message = group(r.order.violating_pixels) + " violating pixels" +
+                        (run.cyclic ? ", cyclic view" : "");
             c.details = violation_text(mesh, r.order);
         }
         write_junit(*junit, "visorder verify", {c});
@@ -187,7 +226,8 @@ int run_verify(const std::vector<std::string>& argv, Io& io) {
     return ok ? 0 : 1;
 }
 
-const CommandRegistrar kVerify({"verify", "check an order against the exact oracle: violations, image error",
+const CommandRegistrar kVerify({"verify",
+                                "check an order against the exact oracle: violations, image error",
                                 kHelp, 50, run_verify});
 
 } // namespace

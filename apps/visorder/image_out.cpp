@@ -56,7 +56,8 @@ bool png_encode(std::string& out, const std::vector<uint8_t>& rgb, int width, in
                  PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     for (int j = 0; j < height; ++j)
-        png_write_row(png, rgb.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(width) * 3);
+        png_write_row(png, rgb.data() +
+                               static_cast<std::size_t>(j) * static_cast<std::size_t>(width) * 3);
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
     return true;
@@ -64,10 +65,12 @@ bool png_encode(std::string& out, const std::vector<uint8_t>& rgb, int width, in
 } // namespace
 #endif
 
-void write_png_rgb8(const std::vector<uint8_t>& rgb, int width, int height, const std::string& path) {
+void write_png_rgb8(const std::vector<uint8_t>& rgb, int width, int height,
+                    const std::string& path) {
 #ifdef VISORDER_WITH_PNG
     std::string bytes;
-    if (!png_encode(bytes, rgb, width, height)) throw ResourceError("cannot encode the PNG image " + path);
+    if (!png_encode(bytes, rgb, width, height))
+        throw ResourceError("cannot encode the PNG image " + path);
     write_file_atomically(path, bytes);
 #else
     (void)rgb, (void)width, (void)height;
@@ -78,7 +81,8 @@ void write_png_rgb8(const std::vector<uint8_t>& rgb, int width, int height, cons
 void write_image(const Image& img, const std::string& path, const float background[3]) {
     if (ends_with(path, ".npy")) return write_npy(img, path);
     if (ends_with(path, ".pfm")) return write_pfm(img, path);
-    if (ends_with(path, ".png")) return write_png_rgb8(to_rgb8(img, background), img.width, img.height, path);
+    if (ends_with(path, ".png"))
+        return write_png_rgb8(to_rgb8(img, background), img.width, img.height, path);
     throw UsageError(path + ": unknown image format (use .png, .npy or .pfm)");
 }
 

@@ -7,17 +7,18 @@
 namespace vo::cli {
 
 struct JunitCase {
-    std::string name;       // e.g. "verify sxmpvo view.json"
-    std::string classname;  // e.g. "visorder.verify"
+    std::string name;      // e.g. "verify sxmpvo view.json"
+    std::string classname; // e.g. "visorder.verify"
     double seconds = 0;
     bool failed = false;
-    std::string message;    // one line: the failure (or skip reason)
-    std::string details;    // more text (first violations, reproducer command)
+    std::string message; // one line: the failure (or skip reason)
+    std::string details; // more text (first violations, reproducer command)
     bool skipped = false;
 };
 
 // Written to a temporary file, then renamed. ResourceError on failure.
-void write_junit(const std::string& path, const std::string& suite, const std::vector<JunitCase>& cases);
+void write_junit(const std::string& path, const std::string& suite,
+                 const std::vector<JunitCase>& cases);
 std::string xml_escape(const std::string& s);
 
 } // namespace vo::cli

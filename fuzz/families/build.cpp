@@ -1,8 +1,8 @@
 #include "families/build.h"
 
-#include <limits>
-
 #include "core/error.h"
+
+#include <limits>
 
 namespace vo::families {
 
@@ -10,8 +10,7 @@ void check_mesh_size(const std::string& family, uint64_t points, uint64_t cells,
                      uint64_t connectivity, const Limits& limits) {
     uint64_t id_limit = static_cast<uint64_t>(std::numeric_limits<int32_t>::max());
     uint64_t bytes = points * (sizeof(Vec3) + sizeof(double)) +
-                     cells * (sizeof(int64_t) + sizeof(CellType)) +
-                     connectivity * sizeof(int32_t);
+                     cells * (sizeof(int64_t) + sizeof(CellType)) + connectivity * sizeof(int32_t);
     std::string what;
     if (points > limits.max_points || points > id_limit)
         what = std::to_string(points) + " points, more than the limit " +
@@ -57,4 +56,4 @@ void finish_mesh(Mesh& m, const std::string& family, uint64_t seed, const std::s
     m.validate();
 }
 
-}  // namespace vo::families
+} // namespace vo::families

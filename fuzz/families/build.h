@@ -2,11 +2,11 @@
 // Helpers shared by the family generators: size checks against Limits before allocating,
 // appending cells to a Mesh's flat arrays without per-cell allocation, and the Kuhn
 // (Freudenthal) split of a structured hexahedron into six tetrahedra.
-#include <cstdint>
-#include <string>
-
 #include "core/limits.h"
 #include "mesh/mesh.h"
+
+#include <cstdint>
+#include <string>
 
 namespace vo::families {
 
@@ -43,4 +43,4 @@ void finish_mesh(Mesh& m, const std::string& family, uint64_t seed, const std::s
 // The name of the point scalar of every family.
 inline constexpr const char* kScalarName = "scalar";
 
-}  // namespace vo::families
+} // namespace vo::families

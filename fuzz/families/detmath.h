@@ -3,9 +3,9 @@
 // every platform (libm's sin/cos may differ in the last bit between C libraries). Approximate:
 // a few ulps for |x| < 2^20, which is all the families use; std::sqrt is correctly rounded by
 // IEEE 754 and may be used freely. Requires -ffp-contract=off (the project default).
-#include <cmath>
-
 #include "core/check.h"
+
+#include <cmath>
 
 namespace vo::families {
 
@@ -38,7 +38,7 @@ inline double cos_kernel(double r) {
     for (int m = 7; m >= 0; --m) p = p * r2 + kTaylor.cos_c[m];
     return 1.0 + r2 * p;
 }
-}  // namespace detail
+} // namespace detail
 
 // Approximate (a few ulps), deterministic: s = sin(x), c = cos(x) for |x| < 2^20.
 inline void det_sincos(double x, double& s, double& c) {
@@ -52,10 +52,18 @@ inline void det_sincos(double x, double& s, double& c) {
     double sr = detail::sin_kernel(r), cr = detail::cos_kernel(r);
     int q = static_cast<int>(static_cast<long long>(k) & 3);
     switch (q) {
-    case 0: s = sr, c = cr; break;
-    case 1: s = cr, c = -sr; break;
-    case 2: s = -sr, c = -cr; break;
-    default: s = -cr, c = sr; break;
+    case 0:
+        s = sr, c = cr;
+        break;
+    case 1:
+        s = cr, c = -sr;
+        break;
+    case 2:
+        s = -sr, c = -cr;
+        break;
+    default:
+        s = -cr, c = sr;
+        break;
     }
 }
 inline double det_sin(double x) {
@@ -69,4 +77,4 @@ inline double det_cos(double x) {
     return c;
 }
 
-}  // namespace vo::families
+} // namespace vo::families

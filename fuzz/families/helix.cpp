@@ -1,35 +1,57 @@
 #include "families/helix.h"
 
-#include <cmath>
-
 #include "core/error.h"
 #include "families/build.h"
 #include "families/detmath.h"
 #include "families/rng.h"
 #include "predicates/predicates.h"
 
+#include <cmath>
+
 namespace vo::families {
 
 namespace {
 
 constexpr const char* kName = "helix";
-constexpr double kBlend = 0.5;  // cross-section: halfway between a square and a disk
+constexpr double kBlend = 0.5; // cross-section: halfway between a square and a disk
 
 std::vector<ParamSpec> helix_specs() {
     using T = ParamType;
     return {
-        {"cells", T::integer, "100000",
-         "target cell count (sets ring and segments when they are 0)", 12, 1e9, false, {}},
-        {"ring", T::integer, "0", "cross-section quads per side (0: near-cubic cells)", 0, 64,
-         false, {}},
-        {"segments", T::integer, "0", "hexahedra per turn along each tube (0: from cells)", 0,
-         1e6, false, {}},
+        {"cells",
+         T::integer,
+         "100000",
+         "target cell count (sets ring and segments when they are 0)",
+         12,
+         1e9,
+         false,
+         {}},
+        {"ring",
+         T::integer,
+         "0",
+         "cross-section quads per side (0: near-cubic cells)",
+         0,
+         64,
+         false,
+         {}},
+        {"segments",
+         T::integer,
+         "0",
+         "hexahedra per turn along each tube (0: from cells)",
+         0,
+         1e6,
+         false,
+         {}},
         {"turns", T::real, "3", "turns of each helix", 0, 1000, true, {}},
-        {"inner-radius", T::real, "2", "helix radius of the inner (green) tube", 0, 1e6, true,
-         {}},
-        {"outer-radius", T::real, "3.5", "helix radius of the outer (pink) tube", 0, 1e6, true,
-         {}},
-        {"tube-radius", T::real, "0.5", "half the side of the tube cross-section", 0, 1e6, true,
+        {"inner-radius", T::real, "2", "helix radius of the inner (green) tube", 0, 1e6, true, {}},
+        {"outer-radius", T::real, "3.5", "helix radius of the outer (pink) tube", 0, 1e6, true, {}},
+        {"tube-radius",
+         T::real,
+         "0.5",
+         "half the side of the tube cross-section",
+         0,
+         1e6,
+         true,
          {}},
         {"pitch", T::real, "2.5", "rise per turn", 0, 1e6, true, {}},
     };
@@ -61,7 +83,9 @@ HelixParams from_values(const ParamValues& v, uint64_t seed) {
     throw UsageError(std::string(kName) + ": " + what);
 }
 
-std::string num(double v) { return format_number(v); }
+std::string num(double v) {
+    return format_number(v);
+}
 
 // The smallest ring with near-cubic cells for the target: 6 k^3 turns L / (2 r) >= cells / 2,
 // with L the length of one turn of the mean helix.
@@ -81,22 +105,23 @@ void check_geometry(const HelixParams& p, int segments) {
              num(p.inner_radius));
     if (!(p.inner_radius + p.tube_radius < (p.outer_radius - p.tube_radius) * det_cos(kPi / S)))
         fail("the tubes could touch: need inner-radius + tube-radius < (outer-radius - "
-             "tube-radius) cos(pi / segments), but " + num(p.inner_radius) + " + " +
-             num(p.tube_radius) + " >= (" + num(p.outer_radius) + " - " + num(p.tube_radius) +
-             ") cos(pi / " + std::to_string(segments) + ")");
+             "tube-radius) cos(pi / segments), but " +
+             num(p.inner_radius) + " + " + num(p.tube_radius) + " >= (" + num(p.outer_radius) +
+             " - " + num(p.tube_radius) + ") cos(pi / " + std::to_string(segments) + ")");
     if (!(p.pitch * (1 - 1 / S) > 2 * p.tube_radius))
         fail("successive turns could touch: need pitch (1 - 1 / segments) > 2 tube-radius, but "
-             "pitch = " + num(p.pitch) + ", tube-radius = " + num(p.tube_radius) +
+             "pitch = " +
+             num(p.pitch) + ", tube-radius = " + num(p.tube_radius) +
              ", segments = " + std::to_string(segments));
 }
 
 struct TubeFrame {
-    double radius, phase;  // helix radius and angle offset
-    double scalar_lo;      // the tube's scalar range [lo, lo + 0.4]
+    double radius, phase; // helix radius and angle offset
+    double scalar_lo;     // the tube's scalar range [lo, lo + 0.4]
 };
 
-void add_tube_points(const HelixParams& p, const HelixLayout& l, const TubeFrame& t,
-                     double w, double phi, Mesh& m) {
+void add_tube_points(const HelixParams& p, const HelixLayout& l, const TubeFrame& t, double w,
+                     double phi, Mesh& m) {
     const int k = l.ring;
     const double S = l.segments_per_turn;
     const double z0 = -0.5 * p.pitch * static_cast<double>(l.segments_total) / S;
@@ -106,8 +131,8 @@ void add_tube_points(const HelixParams& p, const HelixLayout& l, const TubeFrame
         det_sincos(theta + t.phase, sn, cs);
         double z = z0 + p.pitch * static_cast<double>(s) / S;
         double wave = 0.25 * det_sin(w * theta + phi);
-        for (int j = 0; j <= k; ++j) {      // radial
-            for (int i = 0; i <= k; ++i) {  // vertical (fastest)
+        for (int j = 0; j <= k; ++j) {     // radial
+            for (int i = 0; i <= k; ++i) { // vertical (fastest)
                 double ur = -1 + 2.0 * j / k, uz = -1 + 2.0 * i / k;
                 double xr = (1 - kBlend) * ur + kBlend * ur * std::sqrt(1 - 0.5 * uz * uz);
                 double xz = (1 - kBlend) * uz + kBlend * uz * std::sqrt(1 - 0.5 * ur * ur);
@@ -129,8 +154,8 @@ void add_tube_cells(const HelixLayout& l, int32_t first_point, Mesh& m) {
             for (int i = 0; i < l.ring; ++i) {
                 // Bits: 0 vertical, 1 radial, 2 along the helix: a right-handed frame.
                 for (int b = 0; b < 8; ++b)
-                    corner[b] = base + ((b >> 2) & 1) * section + (j + ((b >> 1) & 1)) * row + i +
-                                (b & 1);
+                    corner[b] =
+                        base + ((b >> 2) & 1) * section + (j + ((b >> 1) & 1)) * row + i + (b & 1);
                 append_kuhn_tets(m, corner);
             }
         }
@@ -146,7 +171,8 @@ void check_orientation(const HelixParams& p, const HelixLayout& l, const Mesh& m
     ExactContext ctx;
     for (std::size_t c = 0; c < m.num_cells(); ++c) {
         auto v = m.cell(c);
-        const Sign s = orient3d(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]], ctx);
+        const Sign s =
+            orient3d(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]], ctx);
         if (s == Sign::positive) continue;
         fail("cell " + std::to_string(c) + (s == Sign::zero ? " is flat" : " is inverted") +
              ": the cross-section (ring " + std::to_string(l.ring) + ", tube-radius " +
@@ -160,7 +186,7 @@ Mesh make_from_values(const ParamValues& v, uint64_t seed, const Limits& limits)
     return make_helix(from_values(v, seed), limits);
 }
 
-}  // namespace
+} // namespace
 
 HelixLayout helix_layout(const HelixParams& p) {
     check_params(kName, helix_specs(), to_values(p));
@@ -174,8 +200,8 @@ HelixLayout helix_layout(const HelixParams& p) {
     }
     if (l.segments_per_turn < 8)
         fail("segments " + std::to_string(l.segments_per_turn) + " is too coarse (at least 8)");
-    l.segments_total = std::max<int64_t>(
-        1, static_cast<int64_t>(std::llround(l.segments_per_turn * p.turns)));
+    l.segments_total =
+        std::max<int64_t>(1, static_cast<int64_t>(std::llround(l.segments_per_turn * p.turns)));
     l.cells = 12 * static_cast<int64_t>(l.ring) * l.ring * l.segments_total;
     check_geometry(p, l.segments_per_turn);
     return l;
@@ -223,4 +249,4 @@ FamilyInfo helix_family() {
             &make_from_values};
 }
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -1,10 +1,10 @@
 #pragma once
 // `helix`: two intertwined helical tubes, the paper's Fig. 8 and Table 1 helix data sets.
-#include <cstdint>
-
 #include "core/limits.h"
 #include "families/registry.h"
 #include "mesh/mesh.h"
+
+#include <cstdint>
 
 namespace vo::families {
 
@@ -16,21 +16,21 @@ namespace vo::families {
 // along its helix by a screw motion; consecutive sections bound hexahedra that are split into
 // six Kuhn tetrahedra each (conforming, all positively oriented).
 struct HelixParams {
-    int64_t cells = 100000;  // target total cell count (used for what is 0 below)
-    int ring = 0;            // cross-section quads per side; 0 = chosen for near-cubic cells
-    int segments = 0;        // hexahedra per turn along each tube; 0 = chosen from cells
+    int64_t cells = 100000; // target total cell count (used for what is 0 below)
+    int ring = 0;           // cross-section quads per side; 0 = chosen for near-cubic cells
+    int segments = 0;       // hexahedra per turn along each tube; 0 = chosen from cells
     double turns = 3;
-    double inner_radius = 2, outer_radius = 3.5;  // helix radii of the tube centre lines
-    double tube_radius = 0.5;                     // half the side of the cross-section
-    double pitch = 2.5;                           // rise per turn
-    uint64_t seed = 0;                            // only the scalar field's phase
+    double inner_radius = 2, outer_radius = 3.5; // helix radii of the tube centre lines
+    double tube_radius = 0.5;                    // half the side of the cross-section
+    double pitch = 2.5;                          // rise per turn
+    uint64_t seed = 0;                           // only the scalar field's phase
 };
 
 // The resolution actually used: cells = 12 ring^2 segments_total.
 struct HelixLayout {
     int ring = 0;
     int segments_per_turn = 0;
-    int64_t segments_total = 0;  // per tube: round(segments_per_turn * turns)
+    int64_t segments_total = 0; // per tube: round(segments_per_turn * turns)
     int64_t cells = 0;
 };
 // Throws UsageError for bad parameters, including tubes that could touch: it requires
@@ -46,4 +46,4 @@ int64_t helix_exterior_triangles(const HelixLayout& layout);
 
 FamilyInfo helix_family();
 
-}  // namespace vo::families
+} // namespace vo::families

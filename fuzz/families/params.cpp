@@ -1,16 +1,16 @@
 #include "families/params.h"
 
-#include <charconv>
-#include <cmath>
-
 #include "core/check.h"
 #include "core/error.h"
+
+#include <charconv>
+#include <cmath>
 
 namespace vo::families {
 
 std::string format_number(double v) {
     char buf[64];
-    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);  // shortest round trip
+    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v); // shortest round trip
     VO_CHECK(ec == std::errc());
     return std::string(buf, end);
 }
@@ -46,7 +46,7 @@ void check_choice(const std::string& family, const ParamSpec& spec, const std::s
     fail(family, spec, "'" + v + "' is not " + spec.range_text());
 }
 
-}  // namespace
+} // namespace
 
 std::string ParamSpec::range_text() const {
     if (type == ParamType::choice) {
@@ -90,8 +90,8 @@ void parse_param(const std::string& family, const ParamSpec& spec, const std::st
     }
     double v = 0;
     if (!parse_double(text, v))
-        fail(family, spec, "'" + text + "' is not a finite number (expected " +
-                               spec.range_text() + ")");
+        fail(family, spec,
+             "'" + text + "' is not a finite number (expected " + spec.range_text() + ")");
     if (spec.type == ParamType::integer) {
         if (v != std::floor(v) || std::fabs(v) > 0x1.0p53)
             fail(family, spec, "'" + text + "' is not " + spec.range_text());
@@ -111,8 +111,7 @@ ParamValues parse_params(const std::string& family, const std::vector<ParamSpec>
         if (known) continue;
         std::string list;
         for (const ParamSpec& s : specs) list += (list.empty() ? "" : ", ") + s.name;
-        throw UsageError(family + ": unknown parameter '" + name + "' (parameters: " + list +
-                         ")");
+        throw UsageError(family + ": unknown parameter '" + name + "' (parameters: " + list + ")");
     }
     ParamValues values;
     for (const ParamSpec& s : specs) {
@@ -138,7 +137,9 @@ void check_params(const std::string& family, const std::vector<ParamSpec>& specs
             check_value(family, s, v, format_number(v));
             break;
         }
-        case ParamType::choice: check_choice(family, s, values.choice(s.name)); break;
+        case ParamType::choice:
+            check_choice(family, s, values.choice(s.name));
+            break;
         }
     }
 }
@@ -152,4 +153,4 @@ std::string param_help(const ParamSpec& spec) {
     return head + spec.doc + " (default " + spec.default_text + "; " + spec.range_text() + ")";
 }
 
-}  // namespace vo::families
+} // namespace vo::families

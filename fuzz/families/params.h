@@ -14,11 +14,11 @@ enum class ParamType : uint8_t { integer, real, choice };
 struct ParamSpec {
     std::string name;
     ParamType type = ParamType::integer;
-    std::string default_text;  // parsed like a command-line value
-    std::string doc;           // one sentence
-    double min = 0, max = 0;   // inclusive range of integer and real values
+    std::string default_text; // parsed like a command-line value
+    std::string doc;          // one sentence
+    double min = 0, max = 0;  // inclusive range of integer and real values
     bool min_exclusive = false;
-    std::vector<std::string> choices;  // for ParamType::choice
+    std::vector<std::string> choices; // for ParamType::choice
 
     // "an integer in [1, 4096]", "a number in (0, 1e+06]", "one of tet, hex".
     std::string range_text() const;
@@ -26,7 +26,7 @@ struct ParamSpec {
 
 // Typed values of a family's parameters, by name.
 class ParamValues {
-public:
+  public:
     void set_integer(const std::string& name, int64_t v) { integers_[name] = v; }
     void set_real(const std::string& name, double v) { reals_[name] = v; }
     void set_choice(const std::string& name, const std::string& v) { choices_[name] = v; }
@@ -36,7 +36,7 @@ public:
     const std::string& choice(const std::string& name) const;
     bool has(const std::string& name) const;
 
-private:
+  private:
     std::map<std::string, int64_t> integers_;
     std::map<std::string, double> reals_;
     std::map<std::string, std::string> choices_;
@@ -63,4 +63,4 @@ std::string format_number(double v);
 // The usage message of one parameter for --help: "  --nx INT  ... (default 10; ...)".
 std::string param_help(const ParamSpec& spec);
 
-}  // namespace vo::families
+} // namespace vo::families

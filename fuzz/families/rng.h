@@ -6,9 +6,9 @@
 // SplitMix64 (Steele, Lea, Flood 2014) expands a seed into the 256-bit state of xoshiro256**
 // (Blackman, Vigna 2018). Uniform doubles are built from the top 53 bits of one output, integers
 // in a range by rejection, so every value depends only on the seed and the order of the calls.
-#include <cstdint>
-
 #include "core/check.h"
+
+#include <cstdint>
 
 namespace vo::families {
 
@@ -21,7 +21,7 @@ inline uint64_t splitmix64(uint64_t& state) {
 }
 
 class Rng {
-public:
+  public:
     // `stream` selects an independent sequence for the same seed (one per purpose, so that
     // adding draws for one purpose does not shift another).
     explicit Rng(uint64_t seed, uint64_t stream = 0) {
@@ -47,7 +47,7 @@ public:
     // Uniform integer in [0, n), n > 0, unbiased (rejection of the short last block).
     uint64_t below(uint64_t n) {
         VO_CHECK(n > 0);
-        uint64_t threshold = (0 - n) % n;  // 2^64 mod n
+        uint64_t threshold = (0 - n) % n; // 2^64 mod n
         for (;;) {
             uint64_t r = next();
             if (r >= threshold) return r % n;
@@ -62,9 +62,9 @@ public:
     }
     bool coin(double p) { return uniform01() < p; }
 
-private:
+  private:
     static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
     uint64_t s_[4];
 };
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -20,16 +20,38 @@ std::vector<ParamSpec> slabs_specs() {
     return {
         {"nx", T::integer, "10", "hexahedra across x", 1, 4096, false, {}},
         {"ny", T::integer, "10", "hexahedra across y", 1, 4096, false, {}},
-        {"nz", T::integer, "20", "hexahedra along z, the long axis that is sliced", 1, 4096,
-         false, {}},
-        {"gaps", T::integer, "3", "gaps between slabs (gaps + 1 slabs; at most nz - 1)", 0, 4095,
-         false, {}},
-        {"gap-width", T::real, "0.5",
-         "width of each gap in cells (tiny values give sub-pixel gaps; 0 makes slabs touch)", 0,
-         1e3, false, {}},
-        {"jitter", T::real, "0",
-         "random displacement of the grid points in cells (slab ends stay planar)", 0, 0.09,
-         false, {}},
+        {"nz",
+         T::integer,
+         "20",
+         "hexahedra along z, the long axis that is sliced",
+         1,
+         4096,
+         false,
+         {}},
+        {"gaps",
+         T::integer,
+         "3",
+         "gaps between slabs (gaps + 1 slabs; at most nz - 1)",
+         0,
+         4095,
+         false,
+         {}},
+        {"gap-width",
+         T::real,
+         "0.5",
+         "width of each gap in cells (tiny values give sub-pixel gaps; 0 makes slabs touch)",
+         0,
+         1e3,
+         false,
+         {}},
+        {"jitter",
+         T::real,
+         "0",
+         "random displacement of the grid points in cells (slab ends stay planar)",
+         0,
+         0.09,
+         false,
+         {}},
         {"rx", T::real, "0", "rotation about x in degrees (applied first)", -360, 360, false, {}},
         {"ry", T::real, "0", "rotation about y in degrees (second)", -360, 360, false, {}},
         {"rz", T::real, "0", "rotation about z in degrees (last)", -360, 360, false, {}},
@@ -177,12 +199,12 @@ void add_cells(const SlabsParams& p, Mesh& m) {
     int32_t corner[8];
     for (int s = 0; s <= p.gaps; ++s) {
         for (int k = slab_first_layer(p, s); k < slab_first_layer(p, s + 1); ++k) {
-            int32_t base = (k + s) * plane;  // planes of earlier slabs: one extra per gap
+            int32_t base = (k + s) * plane; // planes of earlier slabs: one extra per gap
             for (int j = 0; j < p.ny; ++j) {
                 for (int i = 0; i < p.nx; ++i) {
                     for (int b = 0; b < 8; ++b)
-                        corner[b] = base + ((b >> 2) & 1) * plane + (j + ((b >> 1) & 1)) * row +
-                                    i + (b & 1);
+                        corner[b] = base + ((b >> 2) & 1) * plane + (j + ((b >> 1) & 1)) * row + i +
+                                    (b & 1);
                     append_kuhn_tets(m, corner);
                 }
             }
@@ -194,7 +216,7 @@ Mesh make_from_values(const ParamValues& v, uint64_t seed, const Limits& limits)
     return make_slabs(from_values(v, seed), limits);
 }
 
-}  // namespace
+} // namespace
 
 int slab_first_layer(const SlabsParams& p, int s) {
     return static_cast<int>(static_cast<int64_t>(s) * p.nz / (p.gaps + 1));
@@ -234,4 +256,4 @@ FamilyInfo slabs_family() {
             &make_from_values};
 }
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -1,10 +1,10 @@
 #pragma once
 // `slabs`: the bread-sliced tetrahedral grid of the paper's section 5.2 (Figs. 11-13).
-#include <cstdint>
-
 #include "core/limits.h"
 #include "families/registry.h"
 #include "mesh/mesh.h"
+
+#include <cstdint>
 
 namespace vo::families {
 
@@ -17,16 +17,16 @@ namespace vo::families {
 struct SlabsParams {
     int nx = 10, ny = 10, nz = 20;
     int gaps = 3;
-    double gap_width = 0.5;  // in cells; 0 makes the slabs touch (coincident, unshared faces)
+    double gap_width = 0.5; // in cells; 0 makes the slabs touch (coincident, unshared faces)
     // Random displacement of the grid points, at most jitter cells per coordinate (z only for
     // points off the slab ends, which stay planar). jitter <= 0.09 keeps every tet positive:
     // the edge matrix of a Kuhn tet has smallest singular value 0.5549 and the displacement
     // perturbs it by at most 6 * jitter in Frobenius norm.
     double jitter = 0;
-    double rx = 0, ry = 0, rz = 0;  // degrees
-    double scale = 1;               // edge length of a cell
-    double ox = 0, oy = 0, oz = 0;  // offset of the centre
-    uint64_t seed = 0;              // the scalar field's coefficients and the jitter
+    double rx = 0, ry = 0, rz = 0; // degrees
+    double scale = 1;              // edge length of a cell
+    double ox = 0, oy = 0, oz = 0; // offset of the centre
+    uint64_t seed = 0;             // the scalar field's coefficients and the jitter
 };
 
 // Deterministic (bit-identical on every IEEE platform). Throws UsageError for bad parameters,
@@ -41,4 +41,4 @@ int64_t slabs_exterior_triangles(const SlabsParams& p);
 
 FamilyInfo slabs_family();
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -1,10 +1,10 @@
 #include "families/spheres.h"
 
-#include <cmath>
-
 #include "families/build.h"
 #include "families/detmath.h"
 #include "families/rng.h"
+
+#include <cmath>
 
 namespace vo::families {
 
@@ -18,13 +18,30 @@ std::vector<ParamSpec> spheres_specs() {
     return {
         {"count", T::integer, "6", "number of spheres", 1, 64, false, {}},
         {"longitudes", T::integer, "20", "longitude bands", 3, 256, false, {}},
-        {"latitudes", T::integer, "10", "latitude bands (the two polar ones are triangular)", 2,
-         128, false, {}},
-        {"layers", T::integer, "5", "layers of wedges and hexahedra around the central layer", 0,
-         64, false, {}},
-        {"inverted", T::choice, "none",
-         "cells written mirrored: none, alternate (odd band + longitude + layer) or all", 0, 0,
-         false, {"none", "alternate", "all"}},
+        {"latitudes",
+         T::integer,
+         "10",
+         "latitude bands (the two polar ones are triangular)",
+         2,
+         128,
+         false,
+         {}},
+        {"layers",
+         T::integer,
+         "5",
+         "layers of wedges and hexahedra around the central layer",
+         0,
+         64,
+         false,
+         {}},
+        {"inverted",
+         T::choice,
+         "none",
+         "cells written mirrored: none, alternate (odd band + longitude + layer) or all",
+         0,
+         0,
+         false,
+         {"none", "alternate", "all"}},
     };
 }
 
@@ -62,7 +79,9 @@ double quantize(double x, int bits) {
     return std::ldexp(std::nearbyint(std::ldexp(x, bits)), -bits);
 }
 
-double shell_scale(int k) { return 1 + 0.5 * k; }
+double shell_scale(int k) {
+    return 1 + 0.5 * k;
+}
 
 // Point ids of one sphere: centre, then per shell the south pole, rings 1..latitudes-1 and the
 // north pole.
@@ -81,8 +100,7 @@ struct Field {
     double a, b, c, phase;
 };
 
-void add_sphere_points(const SpheresParams& p, Vec3 centre, const Field& f, double rmax,
-                       Mesh& m) {
+void add_sphere_points(const SpheresParams& p, Vec3 centre, const Field& f, double rmax, Mesh& m) {
     auto push = [&](Vec3 local) {
         m.points.push_back(centre + local);
         double wave = 0.5 + 0.5 * det_sin(f.a * local.x + f.b * local.y + f.c * local.z + f.phase);
@@ -141,7 +159,7 @@ void add_shell_cells(const SpheresParams& p, const SphereIds& s, int k, Mesh& m)
     for (int i = 0; i < lat; ++i) {
         for (int j = 0; j < p.longitudes; ++j) {
             bool mir = mirrored(p, i, j, k);
-            int lo = mir ? k : k - 1, hi = mir ? k - 1 : k;  // mirrored: outer shell first
+            int lo = mir ? k : k - 1, hi = mir ? k - 1 : k; // mirrored: outer shell first
             if (i == 0 || i == lat - 1) {
                 int ring = i == 0 ? 1 : lat - 1, pr = i == 0 ? 0 : lat;
                 int ja = i == 0 ? j : j + 1, jb = i == 0 ? j + 1 : j;
@@ -165,7 +183,7 @@ Mesh make_from_values(const ParamValues& v, uint64_t seed, const Limits& limits)
     return make_spheres(from_values(v, seed), limits);
 }
 
-}  // namespace
+} // namespace
 
 SpheresCounts spheres_counts(const SpheresParams& p) {
     SpheresCounts c;
@@ -193,15 +211,14 @@ Mesh make_spheres(const SpheresParams& p, const Limits& limits) {
     reserve_mesh(m, points, cells, conn);
     const double rmax = shell_scale(p.layers);
     const int cols = static_cast<int>(std::ceil(std::sqrt(double(p.count))));
-    const double spacing = std::ceil(2 * rmax) + 1;  // a gap of at least 1 between spheres
+    const double spacing = std::ceil(2 * rmax) + 1; // a gap of at least 1 between spheres
     Rng rng(p.seed, 5);
     for (int n = 0; n < p.count; ++n) {
         // Dyadic centres (multiples of 1/8): each sphere moves by at most 3/8 per axis.
         Vec3 jitter{rng.range(-3, 3) / 8.0, rng.range(-3, 3) / 8.0, rng.range(-3, 3) / 8.0};
         Vec3 centre = Vec3{(n % cols) * spacing, (n / cols) * spacing, 0} + jitter;
         Field f{rng.uniform(1, 3), rng.uniform(1, 3), rng.uniform(1, 3), rng.uniform(0, 2 * kPi)};
-        SphereIds ids{static_cast<int32_t>(m.points.size()), shell_size, p.longitudes,
-                      p.latitudes};
+        SphereIds ids{static_cast<int32_t>(m.points.size()), shell_size, p.longitudes, p.latitudes};
         add_sphere_points(p, centre, f, rmax, m);
         add_core_cells(p, ids, m);
         for (int k = 1; k <= p.layers; ++k) add_shell_cells(p, ids, k, m);
@@ -227,4 +244,4 @@ FamilyInfo spheres_family() {
             &make_from_values};
 }
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -1,10 +1,10 @@
 #pragma once
 // `spheres`: disconnected layered zoo spheres, the paper's Fig. 14.
-#include <cstdint>
-
 #include "core/limits.h"
 #include "families/registry.h"
 #include "mesh/mesh.h"
+
+#include <cstdint>
 
 namespace vo::families {
 
@@ -21,9 +21,9 @@ struct SpheresParams {
     enum class Inverted : uint8_t { none, alternate, all };
     int count = 6;
     int longitudes = 20, latitudes = 10;
-    int layers = 5;  // layers of wedges and hexahedra around the central layer
+    int layers = 5; // layers of wedges and hexahedra around the central layer
     Inverted inverted = Inverted::none;
-    uint64_t seed = 0;  // the placement of the spheres (dyadic offsets) and the scalar field
+    uint64_t seed = 0; // the placement of the spheres (dyadic offsets) and the scalar field
 };
 
 struct SpheresCounts {
@@ -40,4 +40,4 @@ Mesh make_spheres(const SpheresParams& p, const Limits& limits = default_limits(
 
 FamilyInfo spheres_family();
 
-}  // namespace vo::families
+} // namespace vo::families

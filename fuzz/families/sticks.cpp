@@ -1,19 +1,19 @@
 #include "families/sticks.h"
 
-#include <cmath>
-
 #include "families/build.h"
 #include "families/detmath.h"
 #include "families/rng.h"
+
+#include <cmath>
 
 namespace vo::families {
 
 namespace {
 
 constexpr const char* kName = "sticks";
-constexpr double kEdge = 4;       // edge length of the polygon
-constexpr double kExtend = 0.25;  // each stick runs a quarter edge beyond both corners
-constexpr double kRise = 2.5;     // height gained from one corner to the next
+constexpr double kEdge = 4;      // edge length of the polygon
+constexpr double kExtend = 0.25; // each stick runs a quarter edge beyond both corners
+constexpr double kRise = 2.5;    // height gained from one corner to the next
 
 std::vector<ParamSpec> sticks_specs() {
     using T = ParamType;
@@ -44,13 +44,17 @@ SticksParams from_values(const ParamValues& v, uint64_t seed) {
 
 // Rounds to a multiple of 2^-20: every coordinate below is such a multiple of magnitude < 2^6,
 // so the sums forming the corners are exact and the parallelepipeds exactly planar.
-double dyadic(double x) { return std::nearbyint(x * 0x1.0p20) * 0x1.0p-20; }
-Vec3 dyadic(Vec3 v) { return {dyadic(v.x), dyadic(v.y), dyadic(v.z)}; }
+double dyadic(double x) {
+    return std::nearbyint(x * 0x1.0p20) * 0x1.0p-20;
+}
+Vec3 dyadic(Vec3 v) {
+    return {dyadic(v.x), dyadic(v.y), dyadic(v.z)};
+}
 
 // Stick i: from `start` to `end` (end - start = axis), `w` horizontal across, `t` vertical.
 struct Stick {
     Vec3 start, axis, w, t;
-    Vec3 next_corner;  // the polygon corner shared with stick i + 1
+    Vec3 next_corner; // the polygon corner shared with stick i + 1
 };
 
 Stick make_stick(const SticksParams& p, int i) {
@@ -61,7 +65,7 @@ Stick make_stick(const SticksParams& p, int i) {
         det_sincos(phase + 2 * kPi * (k % p.count) / p.count, s, c);
         return dyadic(Vec3{circum * c, circum * s, 0});
     };
-    Vec3 a = corner(i), b = corner(i + 1), d = b - a;  // exact differences
+    Vec3 a = corner(i), b = corner(i + 1), d = b - a; // exact differences
     Stick st;
     st.start = a - kExtend * d + Vec3{0, 0, -0.5 * kRise - kExtend * kRise};
     st.axis = (1 + 2 * kExtend) * d + Vec3{0, 0, (1 + 2 * kExtend) * kRise};
@@ -103,7 +107,7 @@ Mesh make_from_values(const ParamValues& v, uint64_t seed, const Limits& limits)
     return make_sticks(from_values(v, seed), limits);
 }
 
-}  // namespace
+} // namespace
 
 Mesh make_sticks(const SticksParams& p, const Limits& limits) {
     check_params(kName, sticks_specs(), to_values(p));
@@ -124,7 +128,9 @@ Mesh make_sticks(const SticksParams& p, const Limits& limits) {
     return m;
 }
 
-std::vector<Vec3> sticks_cyclic_view_dirs() { return {{0, 0, -1}, {0, 0, 1}}; }
+std::vector<Vec3> sticks_cyclic_view_dirs() {
+    return {{0, 0, -1}, {0, 0, 1}};
+}
 
 std::vector<StickCrossing> sticks_crossings(const SticksParams& p) {
     check_params(kName, sticks_specs(), to_values(p));
@@ -157,4 +163,4 @@ FamilyInfo sticks_family() {
             &make_from_values};
 }
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -1,12 +1,12 @@
 #pragma once
 // `sticks`: the smallest visibility cycle, three or more long cells overlapping cyclically.
-#include <cstdint>
-#include <vector>
-
 #include "core/limits.h"
 #include "core/vec.h"
 #include "families/registry.h"
 #include "mesh/mesh.h"
+
+#include <cstdint>
+#include <vector>
 
 namespace vo::families {
 
@@ -45,4 +45,4 @@ std::vector<StickCrossing> sticks_crossings(const SticksParams& p);
 
 FamilyInfo sticks_family();
 
-}  // namespace vo::families
+} // namespace vo::families

@@ -140,7 +140,8 @@ void sliver_group(const Options& opt, std::vector<OrderCase>& out) {
         // Boxes 1 x t x t and t^3 (t rounded to a power of two): flat Kuhn tetrahedra with
         // dihedral angles about atan(t).
         const double deg = std::atan(families::nearest_power_of_two(t)) * 180 / 3.141592653589793;
-        stiff_case(p, "needle", "thin " + real_text(t) + " (" + real_text(deg) + " deg)", 0, opt, out);
+        stiff_case(p, "needle", "thin " + real_text(t) + " (" + real_text(deg) + " deg)", 0, opt,
+                   out);
     }
 }
 

@@ -12,4 +12,4 @@ void check_failed(const char* cond, const char* file, int line, const char* msg)
     std::abort();
 }
 
-}  // namespace vo::detail
+} // namespace vo::detail

@@ -6,9 +6,9 @@ namespace vo::detail {
 [[noreturn]] void check_failed(const char* cond, const char* file, int line, const char* msg);
 }
 
-#define VO_CHECK(cond) \
+#define VO_CHECK(cond)                                                                             \
     ((cond) ? static_cast<void>(0) : ::vo::detail::check_failed(#cond, __FILE__, __LINE__, ""))
-#define VO_CHECK_MSG(cond, msg) \
+#define VO_CHECK_MSG(cond, msg)                                                                    \
     ((cond) ? static_cast<void>(0) : ::vo::detail::check_failed(#cond, __FILE__, __LINE__, (msg)))
 #ifndef NDEBUG
 #define VO_DCHECK(cond) VO_CHECK(cond)

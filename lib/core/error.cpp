@@ -8,11 +8,10 @@ std::string join(const std::string& source, const std::string& where, const std:
     if (!where.empty()) m += ": " + where;
     return m + ": " + what;
 }
-}  // namespace
+} // namespace
 
-InputError::InputError(const std::string& source, const std::string& where,
-                       const std::string& what)
+InputError::InputError(const std::string& source, const std::string& where, const std::string& what)
     : Error(ExitCode::invalid_input, join(source, where, what)), source_(source), where_(where),
       what_(what) {}
 
-}  // namespace vo
+} // namespace vo

@@ -1,13 +1,13 @@
 #include "core/file_io.h"
 
+#include "core/error.h"
+
 #include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
-
-#include "core/error.h"
 
 namespace vo {
 
@@ -21,14 +21,16 @@ void write_stream(const std::string& target, std::string_view bytes, const std::
     if (!out) throw ResourceError("cannot write " + path + " (disk full?)");
 }
 
-}  // namespace
+} // namespace
 
 void write_file_atomically(const std::string& path, std::string_view bytes) {
     namespace fs = std::filesystem;
     std::error_code ec;
-    if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) return write_stream(path, bytes, path);
+    if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+        return write_stream(path, bytes, path);
     static std::atomic<unsigned> counter{0};
-    std::string tmp = path + ".tmp-visorder-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    std::string tmp =
+        path + ".tmp-visorder-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
     try {
         write_stream(tmp, bytes, path);
     } catch (...) {
@@ -43,4 +45,4 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
     }
 }
 
-}  // namespace vo
+} // namespace vo

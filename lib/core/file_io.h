@@ -10,4 +10,4 @@ namespace vo {
 
 void write_file_atomically(const std::string& path, std::string_view bytes);
 
-}  // namespace vo
+} // namespace vo

@@ -1,10 +1,10 @@
 #include "core/json.h"
 
+#include "core/error.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-
-#include "core/error.h"
 
 namespace vo {
 
@@ -48,12 +48,18 @@ const Json* Json::find(std::string_view key) const {
 
 const char* to_string(Json::Type t) {
     switch (t) {
-    case Json::Type::null: return "null";
-    case Json::Type::boolean: return "boolean";
-    case Json::Type::number: return "number";
-    case Json::Type::string: return "string";
-    case Json::Type::array: return "array";
-    case Json::Type::object: return "object";
+    case Json::Type::null:
+        return "null";
+    case Json::Type::boolean:
+        return "boolean";
+    case Json::Type::number:
+        return "number";
+    case Json::Type::string:
+        return "string";
+    case Json::Type::array:
+        return "array";
+    case Json::Type::object:
+        return "object";
     }
     return "?";
 }
@@ -63,7 +69,7 @@ namespace {
 constexpr int kMaxDepth = 64;
 
 class Parser {
-public:
+  public:
     Parser(std::string_view text, const std::string& source) : s_(text), source_(source) {}
 
     Json document() {
@@ -73,12 +79,14 @@ public:
         return v;
     }
 
-private:
+  private:
     [[noreturn]] void fail(const std::string& what) const {
         std::size_t line = 1, col = 1;
         for (std::size_t i = 0; i < pos_ && i < s_.size(); ++i) {
-            if (s_[i] == '\n') ++line, col = 1;
-            else ++col;
+            if (s_[i] == '\n')
+                ++line, col = 1;
+            else
+                ++col;
         }
         throw InputError(source_, "line " + std::to_string(line) + " column " + std::to_string(col),
                          what);
@@ -200,16 +208,20 @@ private:
         for (int i = 0; i < 4; ++i) {
             char c = s_[pos_++];
             v <<= 4;
-            if (c >= '0' && c <= '9') v |= unsigned(c - '0');
-            else if (c >= 'a' && c <= 'f') v |= unsigned(c - 'a' + 10);
-            else if (c >= 'A' && c <= 'F') v |= unsigned(c - 'A' + 10);
-            else fail("invalid \\u escape");
+            if (c >= '0' && c <= '9')
+                v |= unsigned(c - '0');
+            else if (c >= 'a' && c <= 'f')
+                v |= unsigned(c - 'a' + 10);
+            else if (c >= 'A' && c <= 'F')
+                v |= unsigned(c - 'A' + 10);
+            else
+                fail("invalid \\u escape");
         }
         return v;
     }
 
     std::string string_literal() {
-        ++pos_;  // opening quote
+        ++pos_; // opening quote
         std::string out;
         while (true) {
             if (pos_ >= s_.size()) fail("unterminated string");
@@ -223,14 +235,30 @@ private:
             if (pos_ >= s_.size()) fail("unterminated string");
             char e = s_[pos_++];
             switch (e) {
-            case '"': out += '"'; break;
-            case '\\': out += '\\'; break;
-            case '/': out += '/'; break;
-            case 'b': out += '\b'; break;
-            case 'f': out += '\f'; break;
-            case 'n': out += '\n'; break;
-            case 'r': out += '\r'; break;
-            case 't': out += '\t'; break;
+            case '"':
+                out += '"';
+                break;
+            case '\\':
+                out += '\\';
+                break;
+            case '/':
+                out += '/';
+                break;
+            case 'b':
+                out += '\b';
+                break;
+            case 'f':
+                out += '\f';
+                break;
+            case 'n':
+                out += '\n';
+                break;
+            case 'r':
+                out += '\r';
+                break;
+            case 't':
+                out += '\t';
+                break;
             case 'u': {
                 unsigned cp = hex4();
                 if (cp >= 0xD800 && cp < 0xDC00) {
@@ -244,7 +272,8 @@ private:
                 append_utf8(out, cp);
                 break;
             }
-            default: fail(std::string("invalid escape '\\") + e + "'");
+            default:
+                fail(std::string("invalid escape '\\") + e + "'");
             }
         }
     }
@@ -254,7 +283,7 @@ private:
     std::size_t pos_ = 0;
 };
 
-}  // namespace
+} // namespace
 
 Json Json::parse(std::string_view text, const std::string& source) {
     return Parser(text, source).document();
@@ -266,11 +295,21 @@ std::string json_quote(std::string_view s) {
     std::string out = "\"";
     for (char c : s) {
         switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\r': out += "\\r"; break;
-        case '\t': out += "\\t"; break;
+        case '"':
+            out += "\\\"";
+            break;
+        case '\\':
+            out += "\\\\";
+            break;
+        case '\n':
+            out += "\\n";
+            break;
+        case '\r':
+            out += "\\r";
+            break;
+        case '\t':
+            out += "\\t";
+            break;
         default:
             if (static_cast<unsigned char>(c) < 0x20) {
                 char buf[8];
@@ -373,10 +412,14 @@ JsonWriter& JsonWriter::null() {
 }
 JsonWriter& JsonWriter::value(const Json& j) {
     switch (j.type()) {
-    case Json::Type::null: return null();
-    case Json::Type::boolean: return value(j.as_bool());
-    case Json::Type::number: return value(j.as_number());
-    case Json::Type::string: return value(j.as_string());
+    case Json::Type::null:
+        return null();
+    case Json::Type::boolean:
+        return value(j.as_bool());
+    case Json::Type::number:
+        return value(j.as_number());
+    case Json::Type::string:
+        return value(j.as_string());
     case Json::Type::array:
         begin_array();
         for (const auto& e : j.as_array()) value(e);
@@ -392,4 +435,4 @@ JsonWriter& JsonWriter::value(const Json& j) {
     return *this;
 }
 
-}  // namespace vo
+} // namespace vo

@@ -11,10 +11,10 @@
 namespace vo {
 
 class Json {
-public:
+  public:
     enum class Type : uint8_t { null, boolean, number, string, array, object };
     using Array = std::vector<Json>;
-    using Object = std::vector<std::pair<std::string, Json>>;  // keys in file order
+    using Object = std::vector<std::pair<std::string, Json>>; // keys in file order
 
     Json() = default;
     static Json boolean(bool b);
@@ -43,7 +43,7 @@ public:
     // The member named `key` of an object, or nullptr (also for non-objects).
     const Json* find(std::string_view key) const;
 
-private:
+  private:
     Type type_ = Type::null;
     bool bool_ = false;
     double number_ = 0;
@@ -57,7 +57,7 @@ const char* to_string(Json::Type t);
 // Streaming writer: JsonWriter w; w.begin_object(); w.key("n"); w.value(3); w.end_object();
 // Doubles are written in shortest round-trip form; non-finite doubles as null.
 class JsonWriter {
-public:
+  public:
     explicit JsonWriter(bool pretty = true) : pretty_(pretty) {}
     JsonWriter& begin_object();
     JsonWriter& end_object();
@@ -85,16 +85,16 @@ public:
     }
     const std::string& str() const { return out_; }
 
-private:
+  private:
     void before_value();
     void newline();
     bool pretty_;
     std::string out_;
-    std::vector<bool> first_;  // per open container: no element written yet
+    std::vector<bool> first_; // per open container: no element written yet
     bool after_key_ = false;
 };
 
 // Escapes a string as a JSON string literal (with quotes).
 std::string json_quote(std::string_view s);
 
-}  // namespace vo
+} // namespace vo

@@ -7,10 +7,10 @@
 namespace vo {
 
 struct Limits {
-    std::uint64_t max_points = 1ull << 28;   // 268M points
-    std::uint64_t max_cells = 1ull << 28;    // 268M cells
-    std::uint64_t max_bytes = 16ull << 30;   // memory one reader or stage may allocate
-    std::uint64_t max_pixels = 1ull << 26;   // 8192 x 8192
+    std::uint64_t max_points = 1ull << 28; // 268M points
+    std::uint64_t max_cells = 1ull << 28;  // 268M cells
+    std::uint64_t max_bytes = 16ull << 30; // memory one reader or stage may allocate
+    std::uint64_t max_pixels = 1ull << 26; // 8192 x 8192
     std::uint64_t max_image_side = 16384;
 };
 
@@ -20,4 +20,4 @@ inline const Limits& default_limits() {
     return limits;
 }
 
-}  // namespace vo
+} // namespace vo

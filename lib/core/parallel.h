@@ -15,7 +15,8 @@ inline unsigned hardware_threads() {
 
 template <typename Fn>
 void parallel_for(std::size_t n, unsigned threads, Fn&& fn) {
-    threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(n, 1))));
+    threads = std::max(
+        1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(n, 1))));
     if (threads == 1) {
         fn(std::size_t(0), n, 0u);
         return;
@@ -31,4 +32,4 @@ void parallel_for(std::size_t n, unsigned threads, Fn&& fn) {
     for (auto& th : pool) th.join();
 }
 
-}  // namespace vo
+} // namespace vo

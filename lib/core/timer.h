@@ -5,7 +5,7 @@
 namespace vo {
 
 class Stopwatch {
-public:
+  public:
     Stopwatch() : start_(std::chrono::steady_clock::now()) {}
     void reset() { start_ = std::chrono::steady_clock::now(); }
     double seconds() const {
@@ -19,8 +19,8 @@ public:
         return s;
     }
 
-private:
+  private:
     std::chrono::steady_clock::time_point start_;
 };
 
-}  // namespace vo
+} // namespace vo

@@ -17,7 +17,9 @@ struct CellFaceTable {
 };
 
 const CellFaceTable& face_table(CellType t);
-inline int vertex_count(CellType t) { return face_table(t).vertex_count; }
+inline int vertex_count(CellType t) {
+    return face_table(t).vertex_count;
+}
 const char* to_string(CellType t);
 
 // The volume cell type of a VTK type number, if it is one.
@@ -34,4 +36,4 @@ const char* vtk_type_name(int vtk_type);
 // the two triangles, keeping the quad's orientation.
 void split_quad(const int32_t ids[4], int tri[2][3]);
 
-}  // namespace vo
+} // namespace vo

@@ -1,8 +1,8 @@
 #include "mesh/mesh.h"
 
-#include <cmath>
-
 #include "core/check.h"
+
+#include <cmath>
 
 namespace vo {
 
@@ -57,8 +57,9 @@ std::size_t Mesh::memory_bytes() const {
 
 std::vector<int64_t> file_id_to_cell(const Mesh& m) {
     std::vector<int64_t> map(static_cast<std::size_t>(m.file_cell_count), -1);
-    for (std::size_t c = 0; c < m.num_cells(); ++c) map[static_cast<std::size_t>(m.file_id(c))] = static_cast<int64_t>(c);
+    for (std::size_t c = 0; c < m.num_cells(); ++c)
+        map[static_cast<std::size_t>(m.file_id(c))] = static_cast<int64_t>(c);
     return map;
 }
 
-}  // namespace vo
+} // namespace vo

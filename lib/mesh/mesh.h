@@ -4,35 +4,35 @@
 // cells of the file are counted and skipped, and every stored cell keeps its file index, so that
 // orders are written in the file's own cell ids (SPEC §3). No geometry is derived here: faces,
 // adjacency and orientation live in mesh/topology.h.
+#include "core/vec.h"
+#include "mesh/cell_types.h"
+
 #include <cstdint>
 #include <map>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "core/vec.h"
-#include "mesh/cell_types.h"
-
 namespace vo {
 
 struct Mesh {
     std::vector<Vec3> points;
     std::vector<CellType> cell_types;
-    std::vector<int64_t> offsets{0};  // size num_cells() + 1
+    std::vector<int64_t> offsets{0}; // size num_cells() + 1
     std::vector<int32_t> connectivity;
 
     // The rendered field: one value per point, or empty for a constant field.
     std::vector<double> point_scalars;
-    std::string scalar_name;   // "" when there is none
-    std::string scalar_note;   // how the field was obtained ("point scalar 'density'", ...)
+    std::string scalar_name; // "" when there is none
+    std::string scalar_note; // how the field was obtained ("point scalar 'density'", ...)
 
     // file_cell_ids[c] is the file's own 0-based index of cell c (skipped cells counted);
     // empty means the identity. file_cell_count counts every cell of the file.
     std::vector<int64_t> file_cell_ids;
     int64_t file_cell_count = 0;
-    std::map<int, int64_t> skipped_by_vtk_type;  // lower-dimensional cells skipped, by VTK type
-    std::string source;                          // file it came from, for messages
-    std::vector<std::string> notices;            // what the reader skipped or assumed
+    std::map<int, int64_t> skipped_by_vtk_type; // lower-dimensional cells skipped, by VTK type
+    std::string source;                         // file it came from, for messages
+    std::vector<std::string> notices;           // what the reader skipped or assumed
 
     std::size_t num_points() const { return points.size(); }
     std::size_t num_cells() const { return cell_types.size(); }
@@ -62,4 +62,4 @@ struct Mesh {
 // Maps the file's cell ids to mesh cell indices (-1 for skipped or out-of-range ids).
 std::vector<int64_t> file_id_to_cell(const Mesh& m);
 
-}  // namespace vo
+} // namespace vo

@@ -1,11 +1,11 @@
 #include "mesh/topology.h"
 
-#include <algorithm>
-#include <numeric>
-
 #include "core/check.h"
 #include "core/error.h"
 #include "mesh/topology_detail.h"
+
+#include <algorithm>
+#include <numeric>
 
 namespace vo {
 
@@ -52,7 +52,7 @@ int poly_triangles(const CellPoly& p, int32_t out[2][3]) {
     return 2;
 }
 
-}  // namespace detail
+} // namespace detail
 
 using detail::CellPoly;
 using detail::poly_name;
@@ -90,10 +90,10 @@ bool opposite_orientation(const CellPoly& a, const CellPoly& b) {
     return true;
 }
 
-}  // namespace
+} // namespace
 
 class TopologyBuilder {
-public:
+  public:
     TopologyBuilder(Topology& t, const Mesh& m, ExactContext& ctx) : t_(t), m_(m), ctx_(ctx) {}
 
     void run() {
@@ -107,7 +107,7 @@ public:
         t_.stats_ = ctx_.stats;
     }
 
-private:
+  private:
     void check_ids();
     void orient_cells();
     void match_faces();
@@ -117,7 +117,8 @@ private:
     void find_nonconvex_cells();
     CellPoly poly(int32_t cell, int32_t local) const {
         return detail::cell_face(m_, static_cast<std::size_t>(cell), local,
-                                 t_.status_[static_cast<std::size_t>(cell)] == CellStatus::reoriented);
+                                 t_.status_[static_cast<std::size_t>(cell)] ==
+                                     CellStatus::reoriented);
     }
 
     Topology& t_;
@@ -191,9 +192,11 @@ void TopologyBuilder::match_faces() {
             while (next != e && next->same_key(*it)) ++next;
             if (next - it > 2) {
                 std::string cells = cell_name(m_, static_cast<std::size_t>(it->cell));
-                for (auto k = it + 1; k != next; ++k) cells += ", " + std::to_string(m_.file_id(static_cast<std::size_t>(k->cell)));
+                for (auto k = it + 1; k != next; ++k)
+                    cells += ", " + std::to_string(m_.file_id(static_cast<std::size_t>(k->cell)));
                 throw InputError(m_.source, "face " + poly_name(poly(it->cell, it->local)),
-                                 "shared by " + std::to_string(next - it) + " cells (" + cells + ")");
+                                 "shared by " + std::to_string(next - it) + " cells (" + cells +
+                                     ")");
             }
             add_face(*it, next - it == 2 ? &*(it + 1) : nullptr);
             it = next;
@@ -219,7 +222,8 @@ void TopologyBuilder::add_face(const FaceEntry& ea, const FaceEntry* eb) {
     CellPoly b = poly(eb->cell, eb->local);
     if (!opposite_orientation(a, b))
         throw InputError(m_.source, cell_name(m_, static_cast<std::size_t>(ea.cell)),
-                         "and cell " + std::to_string(m_.file_id(static_cast<std::size_t>(eb->cell))) +
+                         "and cell " +
+                             std::to_string(m_.file_id(static_cast<std::size_t>(eb->cell))) +
                              " share face " + poly_name(a) +
                              " but lie on the same side of it (overlapping cells, or the face's "
                              "vertices in a different order)");
@@ -241,17 +245,20 @@ void TopologyBuilder::build_links() {
     for (std::size_t k = 0; k < t_.interior_.size(); ++k) {
         const InteriorTri& tri = t_.interior_[k];
         auto id = static_cast<int32_t>(k);
-        t_.links_[static_cast<std::size_t>(fill[static_cast<std::size_t>(tri.inner)]++)] = {id, tri.outer};
-        t_.links_[static_cast<std::size_t>(fill[static_cast<std::size_t>(tri.outer)]++)] = {~id, tri.inner};
+        t_.links_[static_cast<std::size_t>(fill[static_cast<std::size_t>(tri.inner)]++)] = {
+            id, tri.outer};
+        t_.links_[static_cast<std::size_t>(fill[static_cast<std::size_t>(tri.outer)]++)] = {
+            ~id, tri.inner};
     }
     t_.ext_offset_.assign(n + 1, 0);
-    for (const ExteriorTri& tri : t_.exterior_) ++t_.ext_offset_[static_cast<std::size_t>(tri.cell) + 1];
+    for (const ExteriorTri& tri : t_.exterior_)
+        ++t_.ext_offset_[static_cast<std::size_t>(tri.cell) + 1];
     std::partial_sum(t_.ext_offset_.begin(), t_.ext_offset_.end(), t_.ext_offset_.begin());
     t_.ext_of_cell_.resize(t_.exterior_.size());
     fill.assign(t_.ext_offset_.begin(), t_.ext_offset_.end() - 1);
     for (std::size_t k = 0; k < t_.exterior_.size(); ++k)
-        t_.ext_of_cell_[static_cast<std::size_t>(fill[static_cast<std::size_t>(t_.exterior_[k].cell)]++)] =
-            static_cast<int32_t>(k);
+        t_.ext_of_cell_[static_cast<std::size_t>(
+            fill[static_cast<std::size_t>(t_.exterior_[k].cell)]++)] = static_cast<int32_t>(k);
     t_.report_.interior_tris = static_cast<int64_t>(t_.interior_.size());
     t_.report_.exterior_tris = static_cast<int64_t>(t_.exterior_.size());
 }
@@ -263,7 +270,8 @@ void TopologyBuilder::find_components() {
     std::iota(parent.begin(), parent.end(), 0);
     auto find = [&](int32_t x) {
         while (parent[static_cast<std::size_t>(x)] != x)
-            x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+            x = parent[static_cast<std::size_t>(x)] =
+                parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
         return x;
     };
     for (const InteriorTri& tri : t_.interior_) {
@@ -287,21 +295,24 @@ void TopologyBuilder::find_components() {
 void TopologyBuilder::find_nonconvex_cells() {
     std::vector<std::array<int32_t, 3>> tris;
     for (std::size_t c = 0; c < m_.num_cells(); ++c) {
-        if (m_.cell_types[c] == CellType::tetra || t_.status_[c] == CellStatus::degenerate) continue;
+        if (m_.cell_types[c] == CellType::tetra || t_.status_[c] == CellStatus::degenerate)
+            continue;
         t_.cell_triangles(c, tris);
         bool convex = true;
         for (const auto& tri : tris) {
             for (int32_t v : m_.cell(c)) {
                 if (v == tri[0] || v == tri[1] || v == tri[2]) continue;
                 const auto& p = m_.points;
-                if (orient3d(p[static_cast<std::size_t>(tri[0])], p[static_cast<std::size_t>(tri[1])],
-                             p[static_cast<std::size_t>(tri[2])], p[static_cast<std::size_t>(v)], ctx_) ==
-                    Sign::positive)
+                if (orient3d(p[static_cast<std::size_t>(tri[0])],
+                             p[static_cast<std::size_t>(tri[1])],
+                             p[static_cast<std::size_t>(tri[2])], p[static_cast<std::size_t>(v)],
+                             ctx_) == Sign::positive)
                     convex = false;
             }
         }
         if (!convex) {
-            if (t_.report_.first_nonconvex.size() < 10) t_.report_.first_nonconvex.push_back(m_.file_id(c));
+            if (t_.report_.first_nonconvex.size() < 10)
+                t_.report_.first_nonconvex.push_back(m_.file_id(c));
             ++t_.report_.nonconvex_cells;
         }
     }
@@ -316,8 +327,10 @@ void Topology::cell_triangles(std::size_t c, std::vector<std::array<int32_t, 3>>
     out.clear();
     for (const CellLink* l = links_begin(c); l != links_end(c); ++l) {
         const InteriorTri& t = interior_[static_cast<std::size_t>(l->tri())];
-        if (l->inner()) out.push_back({t.v[0], t.v[1], t.v[2]});
-        else out.push_back({t.v[0], t.v[2], t.v[1]});
+        if (l->inner())
+            out.push_back({t.v[0], t.v[1], t.v[2]});
+        else
+            out.push_back({t.v[0], t.v[2], t.v[1]});
     }
     for (const int32_t* e = exterior_begin(c); e != exterior_end(c); ++e) {
         const ExteriorTri& t = exterior_[static_cast<std::size_t>(*e)];
@@ -332,4 +345,4 @@ std::size_t Topology::memory_bytes() const {
            ext_of_cell_.capacity() * sizeof(int32_t) + ext_offset_.capacity() * sizeof(int64_t);
 }
 
-}  // namespace vo
+} // namespace vo

@@ -8,37 +8,37 @@
 // (mesh/cell_types.h: split_quad), so both of its cells, the sorter, the renderer and the oracle
 // agree on its two triangles. Interior triangles are oriented outward from `inner` (their normal
 // (b - a) x (c - a) points into `outer`); exterior triangles outward from their cell.
+#include "mesh/mesh.h"
+#include "predicates/predicates.h"
+
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "mesh/mesh.h"
-#include "predicates/predicates.h"
-
 namespace vo {
 
 enum class CellStatus : uint8_t {
     ok = 0,
-    reoriented = 1,  // negative volume in the file's vertex order: faces flipped
-    degenerate = 2,  // zero volume: in every order, but no faces, no arrows, no coverage
+    reoriented = 1, // negative volume in the file's vertex order: faces flipped
+    degenerate = 2, // zero volume: in every order, but no faces, no arrows, no coverage
 };
 
 struct InteriorTri {
     int32_t v[3];
-    int32_t inner, outer;  // normal points from inner into outer
+    int32_t inner, outer; // normal points from inner into outer
 };
 
 struct ExteriorTri {
     int32_t v[3];
-    int32_t cell;  // normal points out of cell
-    int32_t face;  // the polygon face it belongs to
+    int32_t cell; // normal points out of cell
+    int32_t face; // the polygon face it belongs to
 };
 
 // One entry of a cell's adjacency: the interior triangle and the neighbour across it, packed in
 // 8 bytes (the sign of `code` tells whether the cell is the triangle's inner cell).
 struct CellLink {
-    int32_t code;  // tri if the cell is the inner cell, ~tri if it is the outer cell
+    int32_t code; // tri if the cell is the inner cell, ~tri if it is the outer cell
     int32_t neighbour;
     int32_t tri() const { return code >= 0 ? code : ~code; }
     bool inner() const { return code >= 0; }
@@ -49,14 +49,14 @@ struct TopologyReport {
     int64_t faces = 0, interior_faces = 0, exterior_faces = 0;
     int64_t interior_tris = 0, exterior_tris = 0, zero_area_tris = 0;
     int64_t components = 0;
-    bool convex = false;  // exactly one component and its boundary is a convex surface
-    std::vector<int64_t> first_degenerate;   // up to 10 cell indices, for messages
-    std::vector<int64_t> first_reoriented;   // up to 10
-    std::vector<int64_t> first_nonconvex;    // up to 10
+    bool convex = false; // exactly one component and its boundary is a convex surface
+    std::vector<int64_t> first_degenerate; // up to 10 cell indices, for messages
+    std::vector<int64_t> first_reoriented; // up to 10
+    std::vector<int64_t> first_nonconvex;  // up to 10
 };
 
 class Topology {
-public:
+  public:
     // Builds the topology with exact orientation and matching. Throws InputError (source =
     // mesh.source) for a face shared by more than two cells, two cells on the same side of a
     // shared face, a non-convex (folded or bow-tie) face, or a point id out of range.
@@ -65,7 +65,7 @@ public:
     const Mesh& mesh() const { return *mesh_; }
     std::size_t num_cells() const { return status_.size(); }
     CellStatus status(std::size_t c) const { return status_[c]; }
-    int32_t component(std::size_t c) const { return component_[c]; }  // -1 if degenerate
+    int32_t component(std::size_t c) const { return component_[c]; } // -1 if degenerate
 
     const std::vector<InteriorTri>& interior_tris() const { return interior_; }
     const std::vector<ExteriorTri>& exterior_tris() const { return exterior_; }
@@ -74,8 +74,12 @@ public:
     const CellLink* links_end(std::size_t c) const { return links_.data() + link_offset_[c + 1]; }
     std::size_t link_count(std::size_t c) const { return link_offset_[c + 1] - link_offset_[c]; }
     // Exterior triangles of cell c: indices into exterior_tris().
-    const int32_t* exterior_begin(std::size_t c) const { return ext_of_cell_.data() + ext_offset_[c]; }
-    const int32_t* exterior_end(std::size_t c) const { return ext_of_cell_.data() + ext_offset_[c + 1]; }
+    const int32_t* exterior_begin(std::size_t c) const {
+        return ext_of_cell_.data() + ext_offset_[c];
+    }
+    const int32_t* exterior_end(std::size_t c) const {
+        return ext_of_cell_.data() + ext_offset_[c + 1];
+    }
 
     bool convex() const { return report_.convex; }
     int64_t num_components() const { return report_.components; }
@@ -93,7 +97,7 @@ public:
     void validate() const;
     std::size_t memory_bytes() const;
 
-private:
+  private:
     const Mesh* mesh_;
     std::vector<CellStatus> status_;
     std::vector<int32_t> component_;
@@ -109,4 +113,4 @@ private:
     friend class TopologyBuilder;
 };
 
-}  // namespace vo
+} // namespace vo

@@ -1,11 +1,11 @@
 // Topology: cell orientation, face convexity, mesh convexity and validate().
-#include <algorithm>
-#include <unordered_map>
-
 #include "core/check.h"
 #include "core/error.h"
 #include "mesh/topology.h"
 #include "mesh/topology_detail.h"
+
+#include <algorithm>
+#include <unordered_map>
 
 namespace vo::detail {
 
@@ -74,27 +74,30 @@ bool boundary_is_convex_sphere(const Topology& t, ExactContext& ctx) {
     std::vector<int32_t> parent(ext.size());
     for (std::size_t k = 0; k < parent.size(); ++k) parent[k] = static_cast<int32_t>(k);
     auto find = [&](int32_t x) {
-        while (parent[static_cast<std::size_t>(x)] != x) x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+        while (parent[static_cast<std::size_t>(x)] != x)
+            x = parent[static_cast<std::size_t>(x)] =
+                parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
         return x;
     };
     for (std::size_t k = 0; k < edges.size(); k += 2) {
-        if (k + 1 >= edges.size() || edges[k + 1].key != edges[k].key) return false;  // open
-        if (k + 2 < edges.size() && edges[k + 2].key == edges[k].key) return false;   // non-manifold
+        if (k + 1 >= edges.size() || edges[k + 1].key != edges[k].key) return false; // open
+        if (k + 2 < edges.size() && edges[k + 2].key == edges[k].key) return false;  // non-manifold
         const BoundaryEdge &e1 = edges[k], &e2 = edges[k + 1];
-        if (e1.a != e2.b || e1.b != e2.a) return false;  // inconsistent orientation
+        if (e1.a != e2.b || e1.b != e2.a) return false; // inconsistent orientation
         const Vec3 &a = p[static_cast<std::size_t>(e1.a)], &b = p[static_cast<std::size_t>(e1.b)];
-        if (orient3d(a, b, p[static_cast<std::size_t>(e1.opposite)], p[static_cast<std::size_t>(e2.opposite)], ctx) ==
-            Sign::positive)
-            return false;  // reflex edge
+        if (orient3d(a, b, p[static_cast<std::size_t>(e1.opposite)],
+                     p[static_cast<std::size_t>(e2.opposite)], ctx) == Sign::positive)
+            return false; // reflex edge
         int32_t r1 = find(e1.tri), r2 = find(e2.tri);
         if (r1 != r2) parent[static_cast<std::size_t>(std::max(r1, r2))] = std::min(r1, r2);
     }
     for (std::size_t k = 0; k < ext.size(); ++k)
-        if (find(static_cast<int32_t>(k)) != 0) return false;  // several shells
+        if (find(static_cast<int32_t>(k)) != 0) return false; // several shells
     // Euler characteristic of a sphere, and every vertex's link one cycle (vertex-manifold).
     std::unordered_map<int32_t, std::vector<std::pair<int32_t, int32_t>>> link;
     for (const ExteriorTri& tri : ext)
-        for (int e = 0; e < 3; ++e) link[tri.v[e]].push_back({tri.v[(e + 1) % 3], tri.v[(e + 2) % 3]});
+        for (int e = 0; e < 3; ++e)
+            link[tri.v[e]].push_back({tri.v[(e + 1) % 3], tri.v[(e + 2) % 3]});
     auto V = static_cast<int64_t>(link.size()), E = static_cast<int64_t>(edges.size() / 2),
          F = static_cast<int64_t>(ext.size());
     if (V - E + F != 2) return false;
@@ -115,14 +118,14 @@ bool boundary_is_convex_sphere(const Topology& t, ExactContext& ctx) {
     return true;
 }
 
-}  // namespace
+} // namespace
 
 void decide_convexity(Topology& t, ExactContext& ctx) {
     TopologyReport& r = const_cast<TopologyReport&>(t.report());
     r.convex = r.components == 1 && r.zero_area_tris == 0 && boundary_is_convex_sphere(t, ctx);
 }
 
-}  // namespace vo::detail
+} // namespace vo::detail
 
 namespace vo {
 
@@ -134,18 +137,21 @@ void Topology::validate() const {
     for (std::size_t k = 0; k < interior_.size(); ++k) {
         const InteriorTri& t = interior_[k];
         auto has = [&](int32_t cell, int32_t code, int32_t nb) {
-            for (const CellLink* l = links_begin(static_cast<std::size_t>(cell)); l != links_end(static_cast<std::size_t>(cell)); ++l)
+            for (const CellLink* l = links_begin(static_cast<std::size_t>(cell));
+                 l != links_end(static_cast<std::size_t>(cell)); ++l)
                 if (l->code == code && l->neighbour == nb) return true;
             return false;
         };
         VO_CHECK(t.inner != t.outer);
         VO_CHECK(has(t.inner, static_cast<int32_t>(k), t.outer));
         VO_CHECK(has(t.outer, ~static_cast<int32_t>(k), t.inner));
-        VO_CHECK(component_[static_cast<std::size_t>(t.inner)] == component_[static_cast<std::size_t>(t.outer)]);
+        VO_CHECK(component_[static_cast<std::size_t>(t.inner)] ==
+                 component_[static_cast<std::size_t>(t.outer)]);
     }
     for (std::size_t k = 0; k < exterior_.size(); ++k) {
         auto c = static_cast<std::size_t>(exterior_[k].cell);
-        VO_CHECK(std::find(exterior_begin(c), exterior_end(c), static_cast<int32_t>(k)) != exterior_end(c));
+        VO_CHECK(std::find(exterior_begin(c), exterior_end(c), static_cast<int32_t>(k)) !=
+                 exterior_end(c));
     }
     // Orientation: each cell's triangles are outward (positive closed volume) and closed.
     ExactContext ctx;
@@ -164,14 +170,21 @@ void Topology::validate() const {
         std::vector<int32_t> verts;
         for (const auto& t : tris)
             for (int e = 0; e < 3; ++e) {
-                directed[(static_cast<uint64_t>(static_cast<uint32_t>(t[static_cast<std::size_t>(e)])) << 32) | static_cast<uint32_t>(t[static_cast<std::size_t>((e + 1) % 3)])]++;
+                directed[(static_cast<uint64_t>(
+                              static_cast<uint32_t>(t[static_cast<std::size_t>(e)]))
+                          << 32) |
+                         static_cast<uint32_t>(t[static_cast<std::size_t>((e + 1) % 3)])]++;
                 auto it = std::find(verts.begin(), verts.end(), t[static_cast<std::size_t>(e)]);
-                if (it == verts.end()) verts.push_back(t[static_cast<std::size_t>(e)]), it = verts.end() - 1;
+                if (it == verts.end())
+                    verts.push_back(t[static_cast<std::size_t>(e)]), it = verts.end() - 1;
             }
-        for (std::size_t v = 0; v < verts.size(); ++v) local[v] = m.points[static_cast<std::size_t>(verts[v])];
+        for (std::size_t v = 0; v < verts.size(); ++v)
+            local[v] = m.points[static_cast<std::size_t>(verts[v])];
         for (std::size_t k = 0; k < tris.size(); ++k)
             for (int e = 0; e < 3; ++e)
-                idx[k][e] = static_cast<int>(std::find(verts.begin(), verts.end(), tris[k][static_cast<std::size_t>(e)]) - verts.begin());
+                idx[k][e] = static_cast<int>(
+                    std::find(verts.begin(), verts.end(), tris[k][static_cast<std::size_t>(e)]) -
+                    verts.begin());
         VO_CHECK(closed_volume(local, idx, static_cast<int>(tris.size()), ctx) == Sign::positive);
         for (const auto& [key, count] : directed) {
             uint64_t rev = (key << 32) | (key >> 32);
@@ -190,4 +203,4 @@ void Topology::validate() const {
     for (const auto& [key, count] : balance) VO_CHECK(count == 0);
 }
 
-}  // namespace vo
+} // namespace vo

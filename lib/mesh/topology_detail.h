@@ -1,10 +1,10 @@
 #pragma once
 // Internals of Topology shared by its two implementation files. Not installed API.
-#include <cstdint>
-#include <string>
-
 #include "mesh/mesh.h"
 #include "predicates/predicates.h"
+
+#include <cstdint>
+#include <string>
 
 namespace vo {
 class Topology;
@@ -18,7 +18,7 @@ struct CellPoly {
     int32_t v[4] = {0, 0, 0, 0};
 };
 
-std::string poly_name(const CellPoly& p);  // "(a b c)"
+std::string poly_name(const CellPoly& p); // "(a b c)"
 CellPoly cell_face(const Mesh& m, std::size_t c, int f, bool flipped);
 int poly_triangles(const CellPoly& p, int32_t out[2][3]);
 
@@ -32,4 +32,4 @@ void check_face_convex(const Mesh& m, std::size_t c, const CellPoly& quad, Exact
 // closed, consistently oriented, vertex-manifold sphere with no reflex edge.
 void decide_convexity(Topology& t, ExactContext& ctx);
 
-}  // namespace vo::detail
+} // namespace vo::detail

@@ -38,12 +38,14 @@ constexpr double gamma(int k) {
 // Absolute slack covering underflow in a polynomial of the given degree (see above):
 // 64 * 2^-1075 * 2^(200 (degree - 1)) <= 2^(200 degree - 1269).
 constexpr double underflow_slack(int degree) {
-    double s = 0x1p-1069;  // 64 * 2^-1075
+    double s = 0x1p-1069; // 64 * 2^-1075
     for (int i = 1; i < degree; ++i) s *= kMaxFactor;
     return s;
 }
 
 // True when the largest factor magnitude f keeps the filter's error model valid.
-constexpr bool factor_in_range(double f) { return f >= kMinFactor && f <= kMaxFactor; }
+constexpr bool factor_in_range(double f) {
+    return f >= kMinFactor && f <= kMaxFactor;
+}
 
-}  // namespace vo::bounds
+} // namespace vo::bounds

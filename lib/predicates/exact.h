@@ -3,10 +3,10 @@
 // (differences included). These are the out-of-line fallbacks of the inline filters in
 // predicates.h and raster/; the one implementation file uses CGAL's Mpzf (exact for +, -, * of
 // doubles). Each function is exact for every finite input.
-#include <cstddef>
-
 #include "core/sign.h"
 #include "core/vec.h"
+
+#include <cstddef>
 
 namespace vo::exact {
 
@@ -41,4 +41,4 @@ struct Triangle3 {
 Sign compare_hits(const Triangle3& f1, const Triangle3& f2, const Vec3& o, const Vec3& d,
                   const Vec3& p1, const Vec3& p2, bool move_origin);
 
-}  // namespace vo::exact
+} // namespace vo::exact

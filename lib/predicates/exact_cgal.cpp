@@ -5,12 +5,11 @@
 // check of the rounding mode is not needed; disabling it keeps programs runnable under
 // valgrind, which does not emulate rounding modes.
 #define CGAL_DISABLE_ROUNDING_MATH_CHECK 1
-#include <CGAL/Mpzf.h>
-
-#include <cmath>
-
 #include "core/check.h"
 #include "predicates/exact.h"
+
+#include <CGAL/Mpzf.h>
+#include <cmath>
 
 namespace vo::exact {
 
@@ -26,20 +25,28 @@ Z zd(double v) {
     VO_CHECK_MSG(std::isfinite(v), "exact predicate called with a non-finite input");
     return Z(v);
 }
-ZVec zv(const Vec3& v) { return {zd(v.x), zd(v.y), zd(v.z)}; }
-ZVec sub(const ZVec& a, const ZVec& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+ZVec zv(const Vec3& v) {
+    return {zd(v.x), zd(v.y), zd(v.z)};
+}
+ZVec sub(const ZVec& a, const ZVec& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
 ZVec crs(const ZVec& a, const ZVec& b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-Z dt(const ZVec& a, const ZVec& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Z det(const ZVec& a, const ZVec& b, const ZVec& c) { return dt(a, crs(b, c)); }
+Z dt(const ZVec& a, const ZVec& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+Z det(const ZVec& a, const ZVec& b, const ZVec& c) {
+    return dt(a, crs(b, c));
+}
 
 Sign to_sign(const Z& z) {
     int s = static_cast<int>(z.sign());
     return s > 0 ? Sign::positive : (s < 0 ? Sign::negative : Sign::zero);
 }
 
-}  // namespace
+} // namespace
 
 Sign orient2d(Vec2 a, Vec2 b, Vec2 c) {
     Z ax = zd(a.x), ay = zd(a.y);
@@ -65,7 +72,9 @@ Sign det_dir(const Vec3& a, const Vec3& b, const Vec3& v, const Vec3& w) {
     return to_sign(det(sub(zv(b), zv(a)), zv(v), zv(w)));
 }
 
-Sign det3(const Vec3& u, const Vec3& v, const Vec3& w) { return to_sign(det(zv(u), zv(v), zv(w))); }
+Sign det3(const Vec3& u, const Vec3& v, const Vec3& w) {
+    return to_sign(det(zv(u), zv(v), zv(w)));
+}
 
 Sign cross_dot(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e,
                const Vec3& f) {
@@ -99,10 +108,10 @@ Sign compare_hits(const Triangle3& f1, const Triangle3& f2, const Vec3& o, const
     VO_CHECK_MSG(dsign != Sign::zero, "compare_hits: ray parallel to a face plane");
     Z c[3];
     c[0] = num1 * den2 - num2 * den1;
-    if (move_origin) {  // n_i(eps) = n_i - eps N_i.p1 - eps^2 N_i.p2, D_i constant
+    if (move_origin) { // n_i(eps) = n_i - eps N_i.p1 - eps^2 N_i.p2, D_i constant
         c[1] = dt(n2, zp1) * den1 - dt(n1, zp1) * den2;
         c[2] = dt(n2, zp2) * den1 - dt(n1, zp2) * den2;
-    } else {  // D_i(eps) = D_i + eps N_i.p1 + eps^2 N_i.p2, n_i constant
+    } else { // D_i(eps) = D_i + eps N_i.p1 + eps^2 N_i.p2, n_i constant
         c[1] = num1 * dt(n2, zp1) - num2 * dt(n1, zp1);
         c[2] = num1 * dt(n2, zp2) - num2 * dt(n1, zp2);
     }
@@ -113,4 +122,4 @@ Sign compare_hits(const Triangle3& f1, const Triangle3& f2, const Vec3& o, const
     return Sign::zero;
 }
 
-}  // namespace vo::exact
+} // namespace vo::exact

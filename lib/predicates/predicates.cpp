@@ -4,17 +4,28 @@ namespace vo {
 
 const char* to_string(PredicateKind k) {
     switch (k) {
-    case PredicateKind::orient2d: return "orient2d";
-    case PredicateKind::orient3d: return "orient3d";
-    case PredicateKind::orient_dir: return "orient_dir";
-    case PredicateKind::ray_side: return "ray_side";
-    case PredicateKind::det_dir: return "det_dir";
-    case PredicateKind::cross_dot: return "cross_dot";
-    case PredicateKind::volume: return "volume";
-    case PredicateKind::pixel_edge: return "pixel_edge";
-    case PredicateKind::hit_depth: return "hit_depth";
-    case PredicateKind::arrow: return "arrow";
-    case PredicateKind::count: break;
+    case PredicateKind::orient2d:
+        return "orient2d";
+    case PredicateKind::orient3d:
+        return "orient3d";
+    case PredicateKind::orient_dir:
+        return "orient_dir";
+    case PredicateKind::ray_side:
+        return "ray_side";
+    case PredicateKind::det_dir:
+        return "det_dir";
+    case PredicateKind::cross_dot:
+        return "cross_dot";
+    case PredicateKind::volume:
+        return "volume";
+    case PredicateKind::pixel_edge:
+        return "pixel_edge";
+    case PredicateKind::hit_depth:
+        return "hit_depth";
+    case PredicateKind::arrow:
+        return "arrow";
+    case PredicateKind::count:
+        break;
     }
     return "?";
 }
@@ -39,15 +50,14 @@ Sign closed_volume(const Vec3* p, const int (*tris)[3], int ntris, ExactContext&
         double m;
         sum += detail::det3(a, b, c, m);
         mag += m;
-        f = std::fmax(f, std::fmax(detail::max_abs3(a),
-                                   std::fmax(detail::max_abs3(b), detail::max_abs3(c))));
+        f = std::fmax(
+            f, std::fmax(detail::max_abs3(a), std::fmax(detail::max_abs3(b), detail::max_abs3(c))));
     }
     bool certain;
     Sign s = detail::filter(sum, mag, f, 8 + ntris, 3, certain);
     if (certain) return s;
-    return resolve(ctx, PredicateKind::volume, s, [&] {
-        return exact::closed_volume(p, tris, static_cast<std::size_t>(ntris));
-    });
+    return resolve(ctx, PredicateKind::volume, s,
+                   [&] { return exact::closed_volume(p, tris, static_cast<std::size_t>(ntris)); });
 }
 
-}  // namespace vo
+} // namespace vo

@@ -7,14 +7,14 @@
 // ExactContext::arith == Arith::float_only turns the same code into plain floating point (the
 // uncertain cases take the float sign): used only by the stability reports to show where floats
 // go wrong. Uncertain cases are counted in both modes.
-#include <array>
-#include <cmath>
-#include <cstdint>
-
 #include "core/sign.h"
 #include "core/vec.h"
 #include "predicates/error_bounds.h"
 #include "predicates/exact.h"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
 
 namespace vo {
 
@@ -26,9 +26,9 @@ enum class PredicateKind : uint8_t {
     det_dir,
     cross_dot,
     volume,
-    pixel_edge,  // raster/: pixel centre against a projected edge
-    hit_depth,   // raster/: depth order of two hits on a pixel ray
-    arrow,       // sort/: eye against an interior face plane (Phase I)
+    pixel_edge, // raster/: pixel centre against a projected edge
+    hit_depth,  // raster/: depth order of two hits on a pixel ray
+    arrow,      // sort/: eye against an interior face plane (Phase I)
     count
 };
 inline constexpr int kPredicateKinds = static_cast<int>(PredicateKind::count);
@@ -59,7 +59,9 @@ namespace detail {
 // max(a, b) that propagates a NaN in either argument (so that a NaN factor fails
 // factor_in_range and goes to the exact path), and inlines to a few instructions, unlike
 // std::fmax, which drops NaNs and is a library call.
-inline double nan_max(double a, double b) { return (a > b || a != a) ? a : b; }
+inline double nan_max(double a, double b) {
+    return (a > b || a != a) ? a : b;
+}
 inline double max_abs3(const Vec3& v) {
     return nan_max(std::fabs(v.x), nan_max(std::fabs(v.y), std::fabs(v.z)));
 }
@@ -86,7 +88,7 @@ inline double det3(const Vec3& p, const Vec3& q, const Vec3& v, double& mag) {
     return v.x * (m1 - m2) + v.y * (m3 - m4) + v.z * (m5 - m6);
 }
 
-}  // namespace detail
+} // namespace detail
 
 // Counts an undecided case and returns the exact sign (or, in float_only mode, the float one).
 template <typename ExactFn>
@@ -101,7 +103,7 @@ inline Sign orient2d(Vec2 a, Vec2 b, Vec2 c, ExactContext& ctx) {
     Vec2 u = b - a, v = c - a;
     double m1 = u.x * v.y, m2 = u.y * v.x;
     double f = detail::nan_max(detail::nan_max(std::fabs(u.x), std::fabs(u.y)),
-                         detail::nan_max(std::fabs(v.x), std::fabs(v.y)));
+                               detail::nan_max(std::fabs(v.x), std::fabs(v.y)));
     bool certain;
     Sign s = detail::filter(m1 - m2, std::fabs(m1) + std::fabs(m2), f, 4, 2, certain);
     if (certain) return s;
@@ -115,7 +117,8 @@ inline Sign orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
     Vec3 p = b - a, q = c - a, v = d - a;
     double mag;
     double det = detail::det3(p, q, v, mag);
-    double f = detail::nan_max(detail::max_abs3(p), detail::nan_max(detail::max_abs3(q), detail::max_abs3(v)));
+    double f = detail::nan_max(detail::max_abs3(p),
+                               detail::nan_max(detail::max_abs3(q), detail::max_abs3(v)));
     bool certain;
     Sign s = detail::filter(det, mag, f, 8, 3, certain);
     if (certain) return s;
@@ -129,7 +132,8 @@ inline Sign orient_dir(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
     Vec3 p = b - a, q = c - a;
     double mag;
     double det = detail::det3(p, q, v, mag);
-    double f = detail::nan_max(detail::max_abs3(p), detail::nan_max(detail::max_abs3(q), detail::max_abs3(v)));
+    double f = detail::nan_max(detail::max_abs3(p),
+                               detail::nan_max(detail::max_abs3(q), detail::max_abs3(v)));
     bool certain;
     Sign s = detail::filter(det, mag, f, 7, 3, certain);
     if (certain) return s;
@@ -144,7 +148,8 @@ inline Sign ray_side(const Vec3& a, const Vec3& b, const Vec3& o, const Vec3& d,
     Vec3 p = a - o, q = b - o;
     double mag;
     double det = detail::det3(p, q, d, mag);
-    double f = detail::nan_max(detail::max_abs3(p), detail::nan_max(detail::max_abs3(q), detail::max_abs3(d)));
+    double f = detail::nan_max(detail::max_abs3(p),
+                               detail::nan_max(detail::max_abs3(q), detail::max_abs3(d)));
     bool certain;
     Sign s = detail::filter(det, mag, f, 7, 3, certain);
     if (certain) return s;
@@ -152,12 +157,12 @@ inline Sign ray_side(const Vec3& a, const Vec3& b, const Vec3& o, const Vec3& d,
 }
 
 // Filtered exact: sign(det(b - a, v, w)) (the orthographic top-left tie-breaks). 6 roundings.
-inline Sign det_dir(const Vec3& a, const Vec3& b, const Vec3& v, const Vec3& w,
-                    ExactContext& ctx) {
+inline Sign det_dir(const Vec3& a, const Vec3& b, const Vec3& v, const Vec3& w, ExactContext& ctx) {
     Vec3 p = b - a;
     double mag;
-    double det = detail::det3(v, w, p, mag);  // det(p, v, w) = p . (v x w)
-    double f = detail::nan_max(detail::max_abs3(p), detail::nan_max(detail::max_abs3(v), detail::max_abs3(w)));
+    double det = detail::det3(v, w, p, mag); // det(p, v, w) = p . (v x w)
+    double f = detail::nan_max(detail::max_abs3(p),
+                               detail::nan_max(detail::max_abs3(v), detail::max_abs3(w)));
     bool certain;
     Sign s = detail::filter(det, mag, f, 6, 3, certain);
     if (certain) return s;
@@ -170,12 +175,14 @@ inline Sign cross_dot(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d
                       const Vec3& f, ExactContext& ctx) {
     Vec3 p = b - a, q = c - a, r = e - d, s = f - d;
     Vec3 n1 = cross(p, q), n2 = cross(r, s);
-    Vec3 m1{std::fabs(p.y * q.z) + std::fabs(p.z * q.y), std::fabs(p.z * q.x) + std::fabs(p.x * q.z),
+    Vec3 m1{std::fabs(p.y * q.z) + std::fabs(p.z * q.y),
+            std::fabs(p.z * q.x) + std::fabs(p.x * q.z),
             std::fabs(p.x * q.y) + std::fabs(p.y * q.x)};
-    Vec3 m2{std::fabs(r.y * s.z) + std::fabs(r.z * s.y), std::fabs(r.z * s.x) + std::fabs(r.x * s.z),
+    Vec3 m2{std::fabs(r.y * s.z) + std::fabs(r.z * s.y),
+            std::fabs(r.z * s.x) + std::fabs(r.x * s.z),
             std::fabs(r.x * s.y) + std::fabs(r.y * s.x)};
     double mf = detail::nan_max(detail::nan_max(detail::max_abs3(p), detail::max_abs3(q)),
-                          detail::nan_max(detail::max_abs3(r), detail::max_abs3(s)));
+                                detail::nan_max(detail::max_abs3(r), detail::max_abs3(s)));
     bool certain;
     Sign sg = detail::filter(dot(n1, n2), dot(m1, m2), mf, 11, 4, certain);
     if (certain) return sg;
@@ -188,4 +195,4 @@ inline Sign cross_dot(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d
 // adds one per term.
 Sign closed_volume(const Vec3* p, const int (*tris)[3], int ntris, ExactContext& ctx);
 
-}  // namespace vo
+} // namespace vo

@@ -1,9 +1,9 @@
 #include "raster/abuffer.h"
 
+#include "core/check.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "core/check.h"
 
 namespace vo {
 
@@ -29,16 +29,19 @@ std::size_t PixTile::memory_bytes() const {
 // decide when their difference exceeds both error bounds; otherwise the exact comparison of
 // t = N.(a - o) / N.d by cross-multiplication, for the ray perturbed as the top-left rule
 // perturbs it (direction or origin moved by eps r - eps^2 u). Positive: x is farther.
-Sign PixTile::compare(const Entry& x, const Entry& y, int i, int j, const std::vector<PixFace>& faces,
-                      const PixelGrid& grid, ExactContext& ctx, PixStats& stats) const {
+Sign PixTile::compare(const Entry& x, const Entry& y, int i, int j,
+                      const std::vector<PixFace>& faces, const PixelGrid& grid, ExactContext& ctx,
+                      PixStats& stats) const {
     double diff = x.t - y.t;
-    double bound = (static_cast<double>(x.err) + static_cast<double>(y.err)) * (1.0 + 4.0 * bounds::kUnitRoundoff);
+    double bound = (static_cast<double>(x.err) + static_cast<double>(y.err)) *
+                   (1.0 + 4.0 * bounds::kUnitRoundoff);
     if (diff > bound) return Sign::positive;
     if (-diff > bound) return Sign::negative;
     ++stats.exact_depth;
     ++ctx.stats[PredicateKind::hit_depth];
     if (!ctx.exact()) return sign_of(diff);
-    const PixFace &fx = faces[static_cast<std::size_t>(x.face)], &fy = faces[static_cast<std::size_t>(y.face)];
+    const PixFace &fx = faces[static_cast<std::size_t>(x.face)],
+                  &fy = faces[static_cast<std::size_t>(y.face)];
     const Camera& cam = grid.camera();
     Ray ray = grid.ray(i, j);
     return exact::compare_hits({fx.a, fx.b, fx.c}, {fy.a, fy.b, fy.c}, ray.origin, ray.dir,
@@ -48,11 +51,13 @@ Sign PixTile::compare(const Entry& x, const Entry& y, int i, int j, const std::v
 // PIX lists are kept in decreasing depth from the head (section 4.1). The new entry goes in
 // front of the first entry it is not nearer than; with faces scanned nearest first this is
 // nearly always the head.
-void PixTile::insert(int i, int j, const PixelHit& hit, int32_t face, const std::vector<PixFace>& faces,
-                     const PixelGrid& grid, ExactContext& ctx, PixStats& stats) {
+void PixTile::insert(int i, int j, const PixelHit& hit, int32_t face,
+                     const std::vector<PixFace>& faces, const PixelGrid& grid, ExactContext& ctx,
+                     PixStats& stats) {
     ++stats.fragments;
-    const std::size_t p = static_cast<std::size_t>(j - rect_.y0) * static_cast<std::size_t>(rect_.x1 - rect_.x0 + 1) +
-                          static_cast<std::size_t>(i - rect_.x0);
+    const std::size_t p =
+        static_cast<std::size_t>(j - rect_.y0) * static_cast<std::size_t>(rect_.x1 - rect_.x0 + 1) +
+        static_cast<std::size_t>(i - rect_.x0);
     // The stored error is rounded up to float: one rounding to nearest errs by at most 2^-24
     // relative, which the factor 1 + 2^-22 covers (infinite bounds stay infinite).
     auto err = static_cast<float>(hit.t_err * (1.0 + 0x1p-22));
@@ -120,4 +125,4 @@ bool PixTile::arrange(int32_t head, const std::vector<PixFace>& faces, PixStats&
     return ok;
 }
 
-}  // namespace vo
+} // namespace vo

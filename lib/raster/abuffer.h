@@ -3,11 +3,11 @@
 // exterior-face hits in decreasing depth, built by insertion with filtered exact depth order,
 // then walked into pseudo-neighbour (PN) pairs. Tiling (the paper's future work) keeps the
 // memory to one tile per thread and lets tiles run in parallel.
-#include <cstdint>
-#include <vector>
-
 #include "predicates/predicates.h"
 #include "raster/coverage.h"
+
+#include <cstdint>
+#include <vector>
 
 namespace vo {
 
@@ -15,10 +15,10 @@ namespace vo {
 struct PixFace {
     Vec3 a, b, c;
     int32_t cell;
-    int32_t id;  // caller's id (index into Topology::exterior_tris)
-    Sign facing;      // exact, not zero
-    PixelRect rect;   // conservative rectangle of the pixels it may cover
-    bool rect_exact;  // rect came from a full clip (false: the whole screen, clip per tile)
+    int32_t id;      // caller's id (index into Topology::exterior_tris)
+    Sign facing;     // exact, not zero
+    PixelRect rect;  // conservative rectangle of the pixels it may cover
+    bool rect_exact; // rect came from a full clip (false: the whole screen, clip per tile)
 };
 
 // A pseudo-neighbour pair found at a pixel: the ray leaves `occluder` through back face
@@ -26,21 +26,21 @@ struct PixFace {
 struct PnFound {
     int32_t occluder, occluded;
     int32_t back_id, front_id;
-    int32_t i, j;  // the pixel
+    int32_t i, j; // the pixel
 };
 
 struct PixStats {
-    int64_t fragments = 0;          // a: pixels scanned over all exterior faces
-    int64_t head_insertions = 0;    // fragments inserted at the head of their PIX list
-    int64_t exact_depth = 0;        // depth comparisons decided exactly
-    int64_t tie_groups = 0;         // groups of equal-depth entries (coplanar touching faces)
-    int64_t anomalies = 0;          // lists that do not alternate back/front (invalid meshes)
-    int64_t pairs = 0;              // PN pairs emitted (with duplicates)
+    int64_t fragments = 0;       // a: pixels scanned over all exterior faces
+    int64_t head_insertions = 0; // fragments inserted at the head of their PIX list
+    int64_t exact_depth = 0;     // depth comparisons decided exactly
+    int64_t tie_groups = 0;      // groups of equal-depth entries (coplanar touching faces)
+    int64_t anomalies = 0;       // lists that do not alternate back/front (invalid meshes)
+    int64_t pairs = 0;           // PN pairs emitted (with duplicates)
     PixStats& operator+=(const PixStats& o);
 };
 
 class PixTile {
-public:
+  public:
     // Filtered exact: scans every face (in the given order: nearest centroid first, so that
     // most insertions happen at the head) over `rect`, inserts its hits, then walks every PIX
     // list and calls on_pair(PnFound) for each back/front pair across a ray-gap.
@@ -51,13 +51,13 @@ public:
 
     std::size_t memory_bytes() const;
 
-private:
+  private:
     struct Entry {
         double t;
         float err;
-        int32_t face;      // index into faces
-        int32_t next;      // -1 ends the list
-        bool tie_next;     // equal depth (exactly, for every perturbation) to the next entry
+        int32_t face;  // index into faces
+        int32_t next;  // -1 ends the list
+        bool tie_next; // equal depth (exactly, for every perturbation) to the next entry
     };
     void reset(const PixelRect& rect);
     void insert(int i, int j, const PixelHit& hit, int32_t face, const std::vector<PixFace>& faces,
@@ -71,7 +71,7 @@ private:
     PixelRect rect_;
     std::vector<int32_t> heads_;
     std::vector<Entry> pool_;
-    std::vector<int32_t> seq_;  // scratch: one pixel's arranged faces
+    std::vector<int32_t> seq_; // scratch: one pixel's arranged faces
     std::vector<int32_t> group_;
     TriangleScan scan_;
 };
@@ -110,4 +110,4 @@ void PixTile::run(const PixelGrid& grid, const PixelRect& rect, const std::vecto
     }
 }
 
-}  // namespace vo
+} // namespace vo

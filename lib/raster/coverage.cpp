@@ -1,9 +1,9 @@
 #include "raster/coverage.h"
 
+#include "core/check.h"
+
 #include <algorithm>
 #include <limits>
-
-#include "core/check.h"
 
 namespace vo {
 
@@ -15,9 +15,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A computed error bound B rounded up generously for its own floating-point evaluation (a few
 // dozen operations, each off by at most u relative).
-double round_up(double b) { return b * (1.0 + 64.0 * kU) + bounds::underflow_slack(3); }
+double round_up(double b) {
+    return b * (1.0 + 64.0 * kU) + bounds::underflow_slack(3);
+}
 // Decision threshold from an error bound: |E~| > T implies |E~| - u|E~| > B.
-double threshold(double b) { return b * (1.0 + 4.0 * kU) / (1.0 - kU); }
+double threshold(double b) {
+    return b * (1.0 + 4.0 * kU) / (1.0 - kU);
+}
 
 bool in_range(const Vec3& a, const Vec3& b) {
     double f = detail::nan_max(detail::max_abs3(a), detail::max_abs3(b));
@@ -25,7 +29,8 @@ bool in_range(const Vec3& a, const Vec3& b) {
 }
 
 Vec3 monomials(const Vec3& a, const Vec3& b) {
-    return {std::fabs(a.y * b.z) + std::fabs(a.z * b.y), std::fabs(a.z * b.x) + std::fabs(a.x * b.z),
+    return {std::fabs(a.y * b.z) + std::fabs(a.z * b.y),
+            std::fabs(a.z * b.x) + std::fabs(a.x * b.z),
             std::fabs(a.x * b.y) + std::fabs(a.y * b.x)};
 }
 
@@ -49,7 +54,7 @@ int clip_polygon(const Pt* in, int n, const double h[3], double slack, Pt* out) 
     return m;
 }
 
-}  // namespace
+} // namespace
 
 bool TriangleScan::setup(const PixelGrid& grid, const Vec3& a, const Vec3& b, const Vec3& c,
                          const PixelRect& clip, ExactContext& ctx) {
@@ -130,12 +135,13 @@ bool TriangleScan::setup_rect(const PixelRect& clip) {
     double ya = grid_->y_of(clip.y1), yb = grid_->y_of(clip.y0);
     Pt poly[2][8] = {{{xa, ya}, {xb, ya}, {xb, yb}, {xa, yb}}};
     int n = 4, cur = 0;
-    const double xm = std::fmax(std::fabs(xa), std::fabs(xb)), ym = std::fmax(std::fabs(ya), std::fabs(yb));
+    const double xm = std::fmax(std::fabs(xa), std::fabs(xb)),
+                 ym = std::fmax(std::fabs(ya), std::fabs(yb));
     for (int k = 0; k < 3 && n > 0; ++k) {
         const Edge& e = e_[k];
         double h[3] = {sigma_ * e.h[0], sigma_ * e.h[1], sigma_ * e.h[2]};
         double mag = std::fabs(h[0]) + std::fabs(h[1]) * (xm + 1) + std::fabs(h[2]) * (ym + 1);
-        double slack = 1e-9 * mag;  // >> the ~1e-15 relative rounding of h and of the pixel rays
+        double slack = 1e-9 * mag; // >> the ~1e-15 relative rounding of h and of the pixel rays
         n = clip_polygon(poly[cur], n, h, slack, poly[1 - cur]);
         cur = 1 - cur;
     }
@@ -146,7 +152,7 @@ bool TriangleScan::setup_rect(const PixelRect& clip) {
         y0 = std::fmin(y0, poly[cur][k].y), y1 = std::fmax(y1, poly[cur][k].y);
     }
     auto clampi = [](double v, int lo, int hi) {
-        if (!(v > lo)) return lo;  // also NaN
+        if (!(v > lo)) return lo; // also NaN
         if (!(v < hi)) return hi;
         return static_cast<int>(v);
     };
@@ -179,7 +185,8 @@ void TriangleScan::setup_columns() {
         col.resize(static_cast<std::size_t>(w));
         Vec3 ga = abs(e.g);
         if (grid_->perspective()) {
-            for (int x = 0; x < w; ++x) col[static_cast<std::size_t>(x)] = sigma_ * dot(e.g, grid_->column(rect_.x0 + x));
+            for (int x = 0; x < w; ++x)
+                col[static_cast<std::size_t>(x)] = sigma_ * dot(e.g, grid_->column(rect_.x0 + x));
             e.err += gamma(5) * dot(e.gabs, dm) + kU * dot(ga, dm) + gamma(3) * dot(ga, xm + ym);
         } else {
             Vec3 dmax;
@@ -228,8 +235,9 @@ void TriangleScan::setup_depth() {
     const Vec3 &xm = grid_->column_max(), &ym = grid_->row_max();
     const Vec3 om = (xm + ym) * (1.0 + 2.0 * kU);
     Vec3 na = abs(n_);
-    num_bound_ = round_up(gamma(5) * dot(nabs, (dmax + ym + kU * om) * (1.0 + kU)) +
-                          kU * dot(na, dmax + om) + gamma(3) * dot(na, dmax) + gamma(3) * dot(na, ym));
+    num_bound_ =
+        round_up(gamma(5) * dot(nabs, (dmax + ym + kU * om) * (1.0 + kU)) +
+                 kU * dot(na, dmax + om) + gamma(3) * dot(na, dmax) + gamma(3) * dot(na, ym));
 }
 
 PixelHit TriangleScan::hit(int i, int j, const double (&val)[3]) const {
@@ -238,14 +246,17 @@ PixelHit TriangleScan::hit(int i, int j, const double (&val)[3]) const {
         double eD = e_[0].err + e_[1].err + e_[2].err +
                     gamma(3) * (std::fabs(val[0]) + std::fabs(val[1]) + std::fabs(val[2]));
         double t = num_ / den;
-        double err = den > eD ? (num_err_ + std::fabs(t) * eD) / (den - eD) + kU * std::fabs(t) : kInf;
+        double err =
+            den > eD ? (num_err_ + std::fabs(t) * eD) / (den - eD) + kU * std::fabs(t) : kInf;
         return {t, err * (1.0 + 8.0 * kU)};
     }
     double num = col_num_[static_cast<std::size_t>(i - rect_.x0)] - dot(n_, grid_->row(j));
     double num_err = num_bound_ + kU * std::fabs(num);
     double t = num / den_;
     double ad = std::fabs(den_);
-    double err = ad > den_err_ ? (num_err + std::fabs(t) * den_err_) / (ad - den_err_) + kU * std::fabs(t) : kInf;
+    double err = ad > den_err_
+                     ? (num_err + std::fabs(t) * den_err_) / (ad - den_err_) + kU * std::fabs(t)
+                     : kInf;
     return {t, err * (1.0 + 8.0 * kU)};
 }
 
@@ -256,10 +267,10 @@ bool TriangleScan::inside_uncertain(int k, int i, int j, double value, ExactCont
     if (ctx.exact()) {
         const Vec3 &p = v_[k], &q = v_[(k + 1) % 3];
         Ray ray = grid_->ray(i, j);
-        s = exact::ray_side(p, q, ray.origin, ray.dir);  // det(p - o, q - o, d), both projections
+        s = exact::ray_side(p, q, ray.origin, ray.dir); // det(p - o, q - o, d), both projections
         if (sigma_ < 0) s = -s;
     } else {
-        s = sign_of(value);  // float_only: the float value, already multiplied by sigma
+        s = sign_of(value); // float_only: the float value, already multiplied by sigma
     }
     if (s == Sign::zero) return owns_tie(k, ctx);
     return s == Sign::positive;
@@ -275,4 +286,4 @@ bool TriangleScan::covers(int i, int j, ExactContext& ctx) const {
     return true;
 }
 
-}  // namespace vo
+} // namespace vo

@@ -16,12 +16,12 @@
 // centre on an edge shared by two faces belongs to exactly one, and a vertex on a centre to
 // exactly one of the faces around it, as with Direct3D/OpenGL's top-left rule. It also means
 // every relation found at a pixel is a true occlusion for a real ray (the perturbed one).
+#include "predicates/predicates.h"
+#include "raster/pixel_grid.h"
+
 #include <array>
 #include <cmath>
 #include <vector>
-
-#include "predicates/predicates.h"
-#include "raster/pixel_grid.h"
 
 namespace vo {
 
@@ -33,7 +33,7 @@ struct PixelHit {
 };
 
 class TriangleScan {
-public:
+  public:
     // Filtered exact: prepares triangle (a, b, c) for scanning inside `clip`. Returns false when
     // it is edge-on (facing zero: no ray crosses its interior) or covers no pixel of `clip`.
     bool setup(const PixelGrid& grid, const Vec3& a, const Vec3& b, const Vec3& c,
@@ -60,14 +60,14 @@ public:
     // Filtered exact: whether the triangle covers pixel (i, j) (the same decision as scan).
     bool covers(int i, int j, ExactContext& ctx) const;
 
-private:
+  private:
     struct Edge {
-        Vec3 g;         // perspective (a - e) x (b - e); orthographic (b - a) x f
-        Vec3 gabs;      // magnitudes of g's monomials
-        double err;     // |E - E~| <= err + u |E~| for every pixel of rect()
-        double bound;   // |E~| > bound decides the sign (+inf: always exact)
-        mutable int8_t owns_tie;  // top-left outcome on the edge: -1 not yet computed, 0, 1
-        double h[3];    // E ~ h0 + h1 X + h2 Y over the image plane (bounding only)
+        Vec3 g;                  // perspective (a - e) x (b - e); orthographic (b - a) x f
+        Vec3 gabs;               // magnitudes of g's monomials
+        double err;              // |E - E~| <= err + u |E~| for every pixel of rect()
+        double bound;            // |E~| > bound decides the sign (+inf: always exact)
+        mutable int8_t owns_tie; // top-left outcome on the edge: -1 not yet computed, 0, 1
+        double h[3];             // E ~ h0 + h1 X + h2 Y over the image plane (bounding only)
     };
 
     bool setup_edges();
@@ -86,19 +86,19 @@ private:
     const PixelGrid* grid_ = nullptr;
     Vec3 v_[3];
     Sign facing_ = Sign::zero;
-    double sigma_ = 0;  // -facing as +-1
+    double sigma_ = 0; // -facing as +-1
     Edge e_[3];
     PixelRect rect_;
     // Per column of rect_: sigma * (g . column(i)) (perspective) or sigma * g . (a - column(i))
     // (orthographic); per-column max |a - column(i)| for the orthographic bound.
     std::vector<double> col_val_[3];
-    std::vector<double> col_num_;  // orthographic depth numerator per column
+    std::vector<double> col_num_; // orthographic depth numerator per column
     Vec3 col_dmax_[3];
     // Depth: t = num / den. Perspective: num constant, den = sigma * sum of edge values.
     // Orthographic: den constant, num = N.(a - o) per pixel (col_num_ + row part).
-    Vec3 n_;         // N = (b - a) x (c - a), approximate
+    Vec3 n_; // N = (b - a) x (c - a), approximate
     double num_ = 0, num_err_ = 0, den_ = 0, den_err_ = 0;
-    double num_bound_ = 0;  // orthographic: error bound of the per-pixel numerator
+    double num_bound_ = 0; // orthographic: error bound of the per-pixel numerator
     bool depth_ = true;
 };
 
@@ -118,7 +118,7 @@ void TriangleScan::scan(ExactContext& ctx, Fn&& fn) const {
         const double* p0 = col_val_[0].data();
         const double* p1 = col_val_[1].data();
         const double* p2 = col_val_[2].data();
-        const double b0 = e_[0].bound, b1 = e_[1].bound, b2 = e_[2].bound;  // +inf: exact
+        const double b0 = e_[0].bound, b1 = e_[1].bound, b2 = e_[2].bound; // +inf: exact
         for (int x = 0; x < w; ++x) {
             double val[3] = {p0[x] + q0, p1[x] + q1, p2[x] + q2};
             // Certain outside on any edge: skip. Certain inside on all: covered.
@@ -135,4 +135,4 @@ void TriangleScan::scan(ExactContext& ctx, Fn&& fn) const {
     }
 }
 
-}  // namespace vo
+} // namespace vo

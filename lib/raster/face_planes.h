@@ -3,12 +3,12 @@
 // fast path of the facing predicate (paper section 5.1: "the plane equations for the faces ...
 // are view independent and can be precomputed"; HARD-PARTS §5: a rounded plane is only a
 // filter, the decision falls back to orient3d on the face's own vertices).
-#include <cstdint>
-#include <vector>
-
 #include "mesh/topology.h"
 #include "predicates/predicates.h"
 #include "view/view.h"
+
+#include <cstdint>
+#include <vector>
 
 namespace vo {
 
@@ -23,7 +23,7 @@ struct PlaneF {
 };
 
 class FacePlanes {
-public:
+  public:
     explicit FacePlanes(const Topology& topo);
 
     const Vec3& reference() const { return ref_; }
@@ -31,7 +31,7 @@ public:
     const std::vector<PlaneF>& exterior() const { return exterior_; }
     std::size_t memory_bytes() const;
 
-private:
+  private:
     Vec3 ref_;
     std::vector<PlaneF> interior_, exterior_;
 };
@@ -41,7 +41,7 @@ private:
 // N . f < 0), exactly (filter, then the exact orient3d / orient_dir on the triangle's own
 // vertices, counted as PredicateKind::arrow).
 class FacingTest {
-public:
+  public:
     FacingTest(const Camera& cam, const Vec3& ref);
     Sign operator()(const PlaneF& p, const Vec3& a, const Vec3& b, const Vec3& c,
                     ExactContext& ctx) const {
@@ -50,7 +50,7 @@ public:
             v = static_cast<double>(p.n[0]) * e_.x + static_cast<double>(p.n[1]) * e_.y +
                 static_cast<double>(p.n[2]) * e_.z + static_cast<double>(p.w);
             bound = static_cast<double>(p.kappa) * emax_ + static_cast<double>(p.lambda);
-        } else {  // facing = -sign(N . f)
+        } else { // facing = -sign(N . f)
             v = -(static_cast<double>(p.n[0]) * f_.x + static_cast<double>(p.n[1]) * f_.y +
                   static_cast<double>(p.n[2]) * f_.z);
             bound = static_cast<double>(p.kappa) * fmax_;
@@ -61,11 +61,11 @@ public:
         return slow(v, a, b, c, ctx);
     }
 
-private:
+  private:
     Sign slow(double v, const Vec3& a, const Vec3& b, const Vec3& c, ExactContext& ctx) const;
     bool perspective_;
     Vec3 e_, f_, eye_;
     double emax_ = 0, fmax_ = 0;
 };
 
-}  // namespace vo
+} // namespace vo

@@ -42,17 +42,22 @@ PixelRect projected_rect(const Camera& cam, const Vec3* pts, int n, bool& exact)
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
     for (int k = 0; k < n; ++k) {
         Vec2 q = cam.project(pts[k]);
-        x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+        x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y),
+        y1 = std::max(y1, q.y);
     }
     // Also catches NaN (std::min/max may drop one; a NaN projection fails every comparison).
     if (!(x1 - x0 < 1e8 && y1 - y0 < 1e8 && std::fabs(x0) < 1e8 && std::fabs(y0) < 1e8 &&
           std::fabs(x1) < 1e8 && std::fabs(y1) < 1e8))
         return screen;
     // Pixel i's centre is at i + 0.5: centres in [x0, x1] are i in [x0 - 0.5, x1 - 0.5].
-    auto lo = [](double v) { return static_cast<int>(std::ceil(v - 0.5 - 1e-6 * (1 + std::fabs(v)))); };
-    auto hi = [](double v) { return static_cast<int>(std::floor(v - 0.5 + 1e-6 * (1 + std::fabs(v)))); };
+    auto lo = [](double v) {
+        return static_cast<int>(std::ceil(v - 0.5 - 1e-6 * (1 + std::fabs(v))));
+    };
+    auto hi = [](double v) {
+        return static_cast<int>(std::floor(v - 0.5 + 1e-6 * (1 + std::fabs(v))));
+    };
     exact = true;
     return PixelRect{lo(x0), lo(y0), hi(x1), hi(y1)}.intersect(screen);
 }
 
-}  // namespace vo
+} // namespace vo

@@ -3,10 +3,10 @@
 // column(i) + row(j) (Camera::pixel_ray evaluates exactly that sum), so per-triangle edge
 // functions can be evaluated as one per-column and one per-row dot product. Also the maps
 // between image-plane coordinates and pixel indices used for conservative bounding boxes.
-#include <vector>
-
 #include "core/vec.h"
 #include "view/view.h"
+
+#include <vector>
 
 namespace vo {
 
@@ -14,14 +14,19 @@ namespace vo {
 struct PixelRect {
     int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
     bool empty() const { return x0 > x1 || y0 > y1; }
-    long long area() const { return empty() ? 0 : static_cast<long long>(x1 - x0 + 1) * (y1 - y0 + 1); }
+    long long area() const {
+        return empty() ? 0 : static_cast<long long>(x1 - x0 + 1) * (y1 - y0 + 1);
+    }
     PixelRect intersect(const PixelRect& o) const {
         return {std::max(x0, o.x0), std::max(y0, o.y0), std::min(x1, o.x1), std::min(y1, o.y1)};
     }
     void extend(const PixelRect& o) {
         if (o.empty()) return;
-        if (empty()) *this = o;
-        else x0 = std::min(x0, o.x0), y0 = std::min(y0, o.y0), x1 = std::max(x1, o.x1), y1 = std::max(y1, o.y1);
+        if (empty())
+            *this = o;
+        else
+            x0 = std::min(x0, o.x0), y0 = std::min(y0, o.y0), x1 = std::max(x1, o.x1),
+            y1 = std::max(y1, o.y1);
     }
 };
 
@@ -33,7 +38,7 @@ struct PixelRect {
 PixelRect projected_rect(const Camera& cam, const Vec3* pts, int n, bool& exact);
 
 class PixelGrid {
-public:
+  public:
     explicit PixelGrid(const Camera& cam);
 
     const Camera& camera() const { return *cam_; }
@@ -58,13 +63,13 @@ public:
     // X = column_factor(i), Y = row_factor(j). Approximate inverse maps to pixel indices.
     double x_of(int i) const { return cam_->column_factor(i); }
     double y_of(int j) const { return cam_->row_factor(j); }
-    double column_at(double x) const;  // continuous column index (centres at integers)
+    double column_at(double x) const; // continuous column index (centres at integers)
     double row_at(double y) const;
 
-private:
+  private:
     const Camera* cam_;
     std::vector<Vec3> col_, row_;
     Vec3 col_max_, row_max_;
 };
 
-}  // namespace vo
+} // namespace vo

@@ -10,17 +10,17 @@
 namespace vo {
 
 struct RayHit {
-    double t;  // ray parameter: point = origin + t * dir
-    double s;  // scalar interpolated at the hit
+    double t; // ray parameter: point = origin + t * dir
+    double s; // scalar interpolated at the hit
 };
 
 // The parts of the hit computation that depend on the triangle and the ray origin only, so that
 // a perspective renderer prepares them once per triangle; eval(dir) is bit-identical to
 // ray_triangle_hit for the same origin.
 struct PreparedHit {
-    Vec3 n;           // (b - a) x (c - a)
-    double num;       // n . (a - o)
-    Vec3 wa, wb, wc;  // (b - o) x (c - o), (c - o) x (a - o), (a - o) x (b - o)
+    Vec3 n;          // (b - a) x (c - a)
+    double num;      // n . (a - o)
+    Vec3 wa, wb, wc; // (b - o) x (c - o), (c - o) x (a - o), (a - o) x (b - o)
     double sa, sb, sc;
 
     PreparedHit() = default;
@@ -48,4 +48,4 @@ inline RayHit ray_triangle_hit(const Ray& ray, const Vec3& a, const Vec3& b, con
     return PreparedHit(ray.origin, a, b, c, sa, sb, sc).eval(ray.dir);
 }
 
-}  // namespace vo
+} // namespace vo

@@ -10,13 +10,21 @@ namespace vo {
 
 struct Image {
     int width = 0, height = 0;
-    std::vector<float> rgba;  // width * height * 4, premultiplied
+    std::vector<float> rgba; // width * height * 4, premultiplied
 
     Image() = default;
-    Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0.0f) {}
-    float* at(int i, int j) { return rgba.data() + 4 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)); }
-    const float* at(int i, int j) const { return rgba.data() + 4 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)); }
-    void validate() const;  // sizes, finite values, 0 <= alpha <= 1 (up to rounding)
+    Image(int w, int h)
+        : width(w), height(h),
+          rgba(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0.0f) {}
+    float* at(int i, int j) {
+        return rgba.data() + 4 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
+                                  static_cast<std::size_t>(i));
+    }
+    const float* at(int i, int j) const {
+        return rgba.data() + 4 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
+                                  static_cast<std::size_t>(i));
+    }
+    void validate() const; // sizes, finite values, 0 <= alpha <= 1 (up to rounding)
 };
 
 // Writes NumPy's .npy format v1.0 ('<f4', shape (height, width, 4)) to a temporary file and
@@ -35,13 +43,13 @@ std::vector<uint8_t> to_rgb8(const Image& img, const float background[3]);
 std::vector<uint8_t> difference_rgb8(const Image& a, const Image& b, const Image& frame);
 
 struct ImageError {
-    double max_abs = 0;       // max over pixels and channels of |a - b|
-    double rmse = 0;          // over pixels and channels
-    int64_t over_1e5 = 0;     // pixels with some channel differing by more than 1e-5
-    int64_t differing = 0;    // pixels not bit-identical
-    int first_i = -1, first_j = -1;  // the first pixel over 1e-5
+    double max_abs = 0;             // max over pixels and channels of |a - b|
+    double rmse = 0;                // over pixels and channels
+    int64_t over_1e5 = 0;           // pixels with some channel differing by more than 1e-5
+    int64_t differing = 0;          // pixels not bit-identical
+    int first_i = -1, first_j = -1; // the first pixel over 1e-5
 };
 // Both images must have the same size (InputError otherwise).
 ImageError compare_images(const Image& a, const Image& b);
 
-}  // namespace vo
+} // namespace vo

@@ -1,9 +1,5 @@
 #include "render/renderer.h"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-
 #include "core/check.h"
 #include "core/error.h"
 #include "core/parallel.h"
@@ -13,13 +9,20 @@
 #include "raster/coverage.h"
 #include "raster/ray_hit.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace vo {
 
 const char* to_string(RenderMode m) {
     switch (m) {
-    case RenderMode::emission_absorption: return "emission-absorption";
-    case RenderMode::xray: return "xray";
-    case RenderMode::mip: return "mip";
+    case RenderMode::emission_absorption:
+        return "emission-absorption";
+    case RenderMode::xray:
+        return "xray";
+    case RenderMode::mip:
+        return "mip";
     }
     return "?";
 }
@@ -36,21 +39,24 @@ namespace {
 // Per-pixel accumulators of one image, shared by the band threads (bands are disjoint).
 struct Accum {
     int w = 0;
-    std::vector<double> ea;      // premultiplied r, g, b, a (emission-absorption)
-    std::vector<double> xray;    // emission r, g, b, optical depth
-    std::vector<double> maxs;    // maximum scalar (mip), -inf where nothing
+    std::vector<double> ea;   // premultiplied r, g, b, a (emission-absorption)
+    std::vector<double> xray; // emission r, g, b, optical depth
+    std::vector<double> maxs; // maximum scalar (mip), -inf where nothing
     std::vector<double> exit_t, exit_s;
-    std::vector<double> exit_depth, exit_err;  // the scan's plane depth of the exit and its bound
-    std::vector<int32_t> exit_tri;             // the exit's index in the cell's triangle list
-    std::vector<int32_t> stamp;  // cell whose exit is stored at the pixel
-    std::vector<double> front;   // emission-absorption: t_in of the last segment composited
-    std::size_t px(int i, int j) const { return static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i); }
+    std::vector<double> exit_depth, exit_err; // the scan's plane depth of the exit and its bound
+    std::vector<int32_t> exit_tri;            // the exit's index in the cell's triangle list
+    std::vector<int32_t> stamp;               // cell whose exit is stored at the pixel
+    std::vector<double> front; // emission-absorption: t_in of the last segment composited
+    std::size_t px(int i, int j) const {
+        return static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+               static_cast<std::size_t>(i);
+    }
 };
 
 struct CellTri {
-    Vec3 v[3];  // outward for the cell
+    Vec3 v[3]; // outward for the cell
     Sign facing;
-    int32_t canon[3];  // vertex ids ascending: the order of the shared hit evaluation
+    int32_t canon[3]; // vertex ids ascending: the order of the shared hit evaluation
 };
 
 // The shared hit evaluation of one triangle for the pixels of one scan: prepared once for the
@@ -69,12 +75,12 @@ struct TriHitter {
 
 // One thread's band of the image.
 class BandRenderer {
-public:
+  public:
     BandRenderer(const Topology& topo, const PixelGrid& grid, const TransferFunction& tf,
                  const RenderOptions& opt, const std::vector<int8_t>& int_facing,
                  const std::vector<int8_t>& ext_facing, const PixelRect& band, Accum& acc)
-        : topo_(topo), grid_(grid), tf_(tf), opt_(opt), int_facing_(int_facing), ext_facing_(ext_facing),
-          band_(band), acc_(acc), ctx_{opt.arith, {}} {
+        : topo_(topo), grid_(grid), tf_(tf), opt_(opt), int_facing_(int_facing),
+          ext_facing_(ext_facing), band_(band), acc_(acc), ctx_{opt.arith, {}} {
         const Mesh& m = topo.mesh();
         constant_ = m.point_scalars.empty() ? 0.5 * (tf.smin() + tf.smax()) : 0.0;
     }
@@ -83,17 +89,24 @@ public:
     RenderStats& stats() { return stats_; }
     ExactContext& ctx() { return ctx_; }
 
-private:
+  private:
     double scalar(int32_t v) const {
         const auto& s = topo_.mesh().point_scalars;
         return s.empty() ? constant_ : s[static_cast<std::size_t>(v)];
     }
     TriHitter hitter(const CellTri& t) const {
         const auto& p = topo_.mesh().points;
-        TriHitter h{grid_.perspective(), &grid_, p[static_cast<std::size_t>(t.canon[0])],
-                    p[static_cast<std::size_t>(t.canon[1])], p[static_cast<std::size_t>(t.canon[2])],
-                    scalar(t.canon[0]), scalar(t.canon[1]), scalar(t.canon[2]), {}};
-        if (h.perspective) h.prep = PreparedHit(grid_.camera().eye(), h.a, h.b, h.c, h.sa, h.sb, h.sc);
+        TriHitter h{grid_.perspective(),
+                    &grid_,
+                    p[static_cast<std::size_t>(t.canon[0])],
+                    p[static_cast<std::size_t>(t.canon[1])],
+                    p[static_cast<std::size_t>(t.canon[2])],
+                    scalar(t.canon[0]),
+                    scalar(t.canon[1]),
+                    scalar(t.canon[2]),
+                    {}};
+        if (h.perspective)
+            h.prep = PreparedHit(grid_.camera().eye(), h.a, h.b, h.c, h.sa, h.sb, h.sc);
         return h;
     }
     RayHit hit(const CellTri& t, int i, int j) const { return hitter(t)(i, j); }
@@ -104,7 +117,8 @@ private:
     const CellTri* triangle_through_eye();
     bool ray_in_supporting_plane(int i, int j);
     bool strictly_ordered(const CellTri& entry, const PixelHit& in, std::size_t p, int i, int j);
-    void composite(std::size_t p, double dir_len, double t_in, double t_out, double s_in, double s_out);
+    void composite(std::size_t p, double dir_len, double t_in, double t_out, double s_in,
+                   double s_out);
 
     const Topology& topo_;
     const PixelGrid& grid_;
@@ -118,7 +132,8 @@ private:
     RenderStats stats_;
     double constant_;
     std::vector<CellTri> tris_;
-    std::vector<std::size_t> supporting_;  // edge-on triangles of tris_ whose plane supports the cell
+    std::vector<std::size_t>
+        supporting_; // edge-on triangles of tris_ whose plane supports the cell
     std::vector<std::pair<int, int>> exits_;
     TriangleScan scan_;
 };
@@ -137,7 +152,8 @@ void BandRenderer::gather(int32_t cell) {
     for (const CellLink* l = topo_.links_begin(c); l != topo_.links_end(c); ++l) {
         const InteriorTri& t = topo_.interior_tris()[static_cast<std::size_t>(l->tri())];
         Sign f = sign_of(int_facing_[static_cast<std::size_t>(l->tri())]);
-        if (l->inner()) tris_.push_back(make_tri(p, t.v, f));
+        if (l->inner())
+            tris_.push_back(make_tri(p, t.v, f));
         else {
             const int32_t rev[3] = {t.v[0], t.v[2], t.v[1]};
             tris_.push_back(make_tri(p, rev, -f));
@@ -151,7 +167,8 @@ void BandRenderer::gather(int32_t cell) {
 // Filtered exact: whether the triangle's points are collinear (all three coordinate projections).
 bool degenerate_triangle(const CellTri& t, ExactContext& ctx) {
     auto zero = [&](int a, int b) {
-        return orient2d({t.v[0][a], t.v[0][b]}, {t.v[1][a], t.v[1][b]}, {t.v[2][a], t.v[2][b]}, ctx) == Sign::zero;
+        return orient2d({t.v[0][a], t.v[0][b]}, {t.v[1][a], t.v[1][b]}, {t.v[2][a], t.v[2][b]},
+                        ctx) == Sign::zero;
     };
     return zero(0, 1) && zero(1, 2) && zero(2, 0);
 }
@@ -187,13 +204,15 @@ bool BandRenderer::ray_in_supporting_plane(int i, int j) {
     return false;
 }
 
-void BandRenderer::segment(int32_t, int i, int j, double t_in, double s_in, double t_out, double s_out) {
-    if (ray_in_supporting_plane(i, j)) return;  // a graze: the ray misses the interior
+void BandRenderer::segment(int32_t, int i, int j, double t_in, double s_in, double t_out,
+                           double s_out) {
+    if (ray_in_supporting_plane(i, j)) return; // a graze: the ray misses the interior
     Ray r = grid_.ray(i, j);
     std::size_t p = acc_.px(i, j);
-    if (opt_.mode == RenderMode::emission_absorption) return composite(p, length(r.dir), t_in, t_out, s_in, s_out);
+    if (opt_.mode == RenderMode::emission_absorption)
+        return composite(p, length(r.dir), t_in, t_out, s_in, s_out);
     double len = (t_out - t_in) * length(r.dir);
-    if (!(len > 0)) return;  // a graze: zero contribution
+    if (!(len > 0)) return; // a graze: zero contribution
     ++stats_.fragments;
     if (opt_.mode == RenderMode::xray) {
         XraySegment x = xray_segment(tf_, s_in, s_out, len);
@@ -210,16 +229,17 @@ void BandRenderer::segment(int32_t, int i, int j, double t_in, double s_in, doub
 // parallel to the ray, rounding can put a hit far out of order (fuzz campaign seed 21: 0.38
 // along the ray); without the repair the renderer integrated the overlap. Bit-identical to the
 // oracle's image for a correct order.
-void BandRenderer::composite(std::size_t p, double dir_len, double t_in, double t_out, double s_in, double s_out) {
+void BandRenderer::composite(std::size_t p, double dir_len, double t_in, double t_out, double s_in,
+                             double s_out) {
     t_out = std::min(t_out, acc_.front[p]);
     t_in = std::min(t_in, t_out);
     acc_.front[p] = t_in;
     double len = (t_out - t_in) * dir_len;
-    if (!(len > 0)) return;  // a graze: zero contribution
+    if (!(len > 0)) return; // a graze: zero contribution
     ++stats_.fragments;
     SegmentRGBA seg = opt_.integrator(tf_, s_in, s_out, len);
     double* a = &acc_.ea[4 * p];
-    SegmentRGBA dst = over(seg, {a[0], a[1], a[2], a[3]});  // back to front
+    SegmentRGBA dst = over(seg, {a[0], a[1], a[2], a[3]}); // back to front
     a[0] = dst.r, a[1] = dst.g, a[2] = dst.b, a[3] = dst.a;
 }
 
@@ -237,7 +257,7 @@ void BandRenderer::eye_segments(int32_t cell, const std::vector<std::pair<int, i
         Vec3 back = -r.dir;
         const CellTri* entry = nullptr;
         for (const CellTri& t : tris_) {
-            Sign cone = -orient3d(t.v[0], t.v[1], t.v[2], eye, ctx_);  // sign det(a-e, b-e, c-e)
+            Sign cone = -orient3d(t.v[0], t.v[1], t.v[2], eye, ctx_); // sign det(a-e, b-e, c-e)
             if (cone == Sign::zero) continue;
             bool in = true;
             for (int k = 0; k < 3 && in; ++k) {
@@ -249,7 +269,7 @@ void BandRenderer::eye_segments(int32_t cell, const std::vector<std::pair<int, i
                 break;
             }
         }
-        if (!entry) {  // the eye on the cell's boundary: the same triangle for every pixel
+        if (!entry) { // the eye on the cell's boundary: the same triangle for every pixel
             if (!at_eye_known) at_eye = triangle_through_eye(), at_eye_known = true;
             entry = at_eye;
         }
@@ -272,9 +292,10 @@ const CellTri* BandRenderer::triangle_through_eye() {
     const Vec3& eye = grid_.camera().eye();
     for (const CellTri& t : tris_) {
         if (t.facing != Sign::zero || degenerate_triangle(t, ctx_)) continue;
-        bool inside = true;  // ((v[k+1] - v[k]) x (eye - v[k])) . N >= 0 for each edge
+        bool inside = true; // ((v[k+1] - v[k]) x (eye - v[k])) . N >= 0 for each edge
         for (int k = 0; k < 3 && inside; ++k)
-            inside = cross_dot(t.v[k], t.v[(k + 1) % 3], eye, t.v[0], t.v[1], t.v[2], ctx_) != Sign::negative;
+            inside = cross_dot(t.v[k], t.v[(k + 1) % 3], eye, t.v[0], t.v[1], t.v[2], ctx_) !=
+                     Sign::negative;
         if (inside) return &t;
     }
     return nullptr;
@@ -287,7 +308,8 @@ const CellTri* BandRenderer::triangle_through_eye() {
 // two plane parameters (by cross-multiplication, no perturbation). Without this the renderer
 // integrated rounding-length segments there, or, where an exit plane is nearly parallel to the
 // ray, a wrong one (fuzz campaign seed 21: rays through a vertex, up to 0.097 off).
-bool BandRenderer::strictly_ordered(const CellTri& entry, const PixelHit& in, std::size_t p, int i, int j) {
+bool BandRenderer::strictly_ordered(const CellTri& entry, const PixelHit& in, std::size_t p, int i,
+                                    int j) {
     const double diff = acc_.exit_depth[p] - in.t;
     const double bound = (acc_.exit_err[p] + in.t_err) * (1.0 + 4.0 * bounds::kUnitRoundoff);
     if (diff > bound) return true;
@@ -297,8 +319,9 @@ bool BandRenderer::strictly_ordered(const CellTri& entry, const PixelHit& in, st
     const CellTri& exit = tris_[static_cast<std::size_t>(acc_.exit_tri[p])];
     const Ray r = grid_.ray(i, j);
     const Vec3 zero{0, 0, 0};
-    return exact::compare_hits({exit.v[0], exit.v[1], exit.v[2]}, {entry.v[0], entry.v[1], entry.v[2]},
-                               r.origin, r.dir, zero, zero, !grid_.perspective()) == Sign::positive;
+    return exact::compare_hits({exit.v[0], exit.v[1], exit.v[2]},
+                               {entry.v[0], entry.v[1], entry.v[2]}, r.origin, r.dir, zero, zero,
+                               !grid_.perspective()) == Sign::positive;
 }
 
 void BandRenderer::draw(int32_t cell) {
@@ -319,25 +342,30 @@ void BandRenderer::draw(int32_t cell) {
     exits_.clear();
     for (std::size_t k = 0; k < tris_.size(); ++k) {
         const CellTri& t = tris_[k];
-        if (t.facing != Sign::negative || !scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, hint, ctx_, true)) continue;
+        if (t.facing != Sign::negative ||
+            !scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, hint, ctx_, true))
+            continue;
         TriHitter th = hitter(t);
         scan_.scan(ctx_, [&](int i, int j, const PixelHit& ph) {
             RayHit h = th(i, j);
             std::size_t p = acc_.px(i, j);
             acc_.stamp[p] = cell, acc_.exit_t[p] = h.t, acc_.exit_s[p] = h.s;
-            acc_.exit_depth[p] = ph.t, acc_.exit_err[p] = ph.t_err, acc_.exit_tri[p] = static_cast<int32_t>(k);
+            acc_.exit_depth[p] = ph.t, acc_.exit_err[p] = ph.t_err,
+            acc_.exit_tri[p] = static_cast<int32_t>(k);
             exits_.push_back({i, j});
         });
     }
     if (exits_.empty()) return;
     if (!any_front && grid_.perspective()) return eye_segments(cell, exits_);
     for (const CellTri& t : tris_) {
-        if (t.facing != Sign::positive || !scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, hint, ctx_, true)) continue;
+        if (t.facing != Sign::positive ||
+            !scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, hint, ctx_, true))
+            continue;
         TriHitter th = hitter(t);
         scan_.scan(ctx_, [&](int i, int j, const PixelHit& ph) {
             std::size_t p = acc_.px(i, j);
             if (acc_.stamp[p] != cell) return void(++stats_.unpaired);
-            if (!strictly_ordered(t, ph, p, i, j)) return;  // a graze at an edge or a vertex
+            if (!strictly_ordered(t, ph, p, i, j)) return; // a graze at an edge or a vertex
             RayHit h = th(i, j);
             segment(cell, i, j, h.t, h.s, acc_.exit_t[p], acc_.exit_s[p]);
         });
@@ -353,12 +381,14 @@ void facings(const Topology& topo, const FacePlanes& planes, const Camera& cam, 
     in.resize(topo.interior_tris().size());
     for (std::size_t k = 0; k < in.size(); ++k) {
         const auto& t = topo.interior_tris()[k];
-        in[k] = static_cast<int8_t>(to_int(facing(planes.interior()[k], P(t.v[0]), P(t.v[1]), P(t.v[2]), ctx)));
+        in[k] = static_cast<int8_t>(
+            to_int(facing(planes.interior()[k], P(t.v[0]), P(t.v[1]), P(t.v[2]), ctx)));
     }
     ex.resize(topo.exterior_tris().size());
     for (std::size_t k = 0; k < ex.size(); ++k) {
         const auto& t = topo.exterior_tris()[k];
-        ex[k] = static_cast<int8_t>(to_int(facing(planes.exterior()[k], P(t.v[0]), P(t.v[1]), P(t.v[2]), ctx)));
+        ex[k] = static_cast<int8_t>(
+            to_int(facing(planes.exterior()[k], P(t.v[0]), P(t.v[1]), P(t.v[2]), ctx)));
     }
 }
 
@@ -367,26 +397,30 @@ Image finish(const Accum& acc, const TransferFunction& tf, RenderMode mode, int 
     for (std::size_t p = 0; p < static_cast<std::size_t>(w) * static_cast<std::size_t>(h); ++p) {
         float* out = img.rgba.data() + 4 * p;
         if (mode == RenderMode::emission_absorption) {
-            for (int k = 0; k < 4; ++k) out[k] = static_cast<float>(acc.ea[4 * p + static_cast<std::size_t>(k)]);
+            for (int k = 0; k < 4; ++k)
+                out[k] = static_cast<float>(acc.ea[4 * p + static_cast<std::size_t>(k)]);
         } else if (mode == RenderMode::xray) {
             const double* x = &acc.xray[4 * p];
             double alpha = -std::expm1(-x[3]);
-            for (int k = 0; k < 3; ++k) out[k] = x[3] > 0 ? static_cast<float>(x[k] / x[3] * alpha) : 0.0f;
+            for (int k = 0; k < 3; ++k)
+                out[k] = x[3] > 0 ? static_cast<float>(x[k] / x[3] * alpha) : 0.0f;
             out[3] = static_cast<float>(alpha);
         } else if (acc.maxs[p] > -1e300) {
             Rgb c = tf.color(acc.maxs[p]);
-            out[0] = static_cast<float>(c.r), out[1] = static_cast<float>(c.g), out[2] = static_cast<float>(c.b), out[3] = 1.0f;
+            out[0] = static_cast<float>(c.r), out[1] = static_cast<float>(c.g),
+            out[2] = static_cast<float>(c.b), out[3] = 1.0f;
         }
     }
     return img;
 }
 
-}  // namespace
+} // namespace
 
 Renderer::Renderer(const Topology& topo) : topo_(topo), planes_(topo) {}
 
-Image Renderer::render(const Camera& cam, const TransferFunction& tf, const std::vector<int32_t>* order,
-                       const RenderOptions& opt, RenderStats* stats) const {
+Image Renderer::render(const Camera& cam, const TransferFunction& tf,
+                       const std::vector<int32_t>* order, const RenderOptions& opt,
+                       RenderStats* stats) const {
     Stopwatch clock;
     opt.integrator.validate();
     if (needs_order(opt.mode)) {
@@ -409,22 +443,26 @@ Image Renderer::render(const Camera& cam, const TransferFunction& tf, const std:
     if (opt.mode == RenderMode::mip) acc.maxs.assign(npx, -1e301);
     acc.exit_t.assign(npx, 0.0), acc.exit_s.assign(npx, 0.0), acc.stamp.assign(npx, -1);
     acc.exit_depth.assign(npx, 0.0), acc.exit_err.assign(npx, 0.0), acc.exit_tri.assign(npx, -1);
-    const unsigned threads = std::max(1u, std::min<unsigned>(opt.threads, static_cast<unsigned>(h)));
+    const unsigned threads =
+        std::max(1u, std::min<unsigned>(opt.threads, static_cast<unsigned>(h)));
     std::vector<RenderStats> part(threads);
     std::vector<ExactContext> part_ctx(threads);
     // One band of rows per thread; each composites every cell in order over its rows.
-    parallel_for(static_cast<std::size_t>(h), threads, [&](std::size_t y0, std::size_t y1, unsigned t) {
-        if (y0 >= y1) return;
-        PixelRect band{0, static_cast<int>(y0), w - 1, static_cast<int>(y1) - 1};
-        BandRenderer br(topo_, grid, tf, opt, in_facing, ex_facing, band, acc);
-        const std::size_t n = topo_.num_cells();
-        for (std::size_t k = 0; k < n; ++k) br.draw(order ? (*order)[k] : static_cast<int32_t>(k));
-        part[t] = br.stats();
-        part_ctx[t].stats = br.ctx().stats;
-    });
+    parallel_for(static_cast<std::size_t>(h), threads,
+                 [&](std::size_t y0, std::size_t y1, unsigned t) {
+                     if (y0 >= y1) return;
+                     PixelRect band{0, static_cast<int>(y0), w - 1, static_cast<int>(y1) - 1};
+                     BandRenderer br(topo_, grid, tf, opt, in_facing, ex_facing, band, acc);
+                     const std::size_t n = topo_.num_cells();
+                     for (std::size_t k = 0; k < n; ++k)
+                         br.draw(order ? (*order)[k] : static_cast<int32_t>(k));
+                     part[t] = br.stats();
+                     part_ctx[t].stats = br.ctx().stats;
+                 });
     RenderStats st;
     for (unsigned t = 0; t < threads; ++t) {
-        st.fragments += part[t].fragments, st.unpaired += part[t].unpaired, st.eye_segments += part[t].eye_segments;
+        st.fragments += part[t].fragments, st.unpaired += part[t].unpaired,
+            st.eye_segments += part[t].eye_segments;
         ctx.stats += part_ctx[t].stats;
     }
     Image img = finish(acc, tf, opt.mode, w, h);
@@ -434,4 +472,4 @@ Image Renderer::render(const Camera& cam, const TransferFunction& tf, const std:
     return img;
 }
 
-}  // namespace vo
+} // namespace vo

@@ -8,10 +8,6 @@
 // A pixel ray lying in a supporting face plane of a cell (a face exactly edge-on, the ray along
 // it) meets no interior point: it gets no segment there (SPEC §2, as the oracle).
 // The X-ray and maximum-intensity modes are order-independent and take no order (no sort runs).
-#include <cstdint>
-#include <string>
-#include <vector>
-
 #include "mesh/topology.h"
 #include "predicates/predicates.h"
 #include "raster/face_planes.h"
@@ -20,31 +16,37 @@
 #include "render/transfer_function.h"
 #include "view/view.h"
 
+#include <cstdint>
+#include <string>
+#include <vector>
+
 namespace vo {
 
 enum class RenderMode : uint8_t { emission_absorption, xray, mip };
 const char* to_string(RenderMode m);
 // "ea" / "emission-absorption", "xray", "mip"; UsageError otherwise.
 RenderMode parse_render_mode(const std::string& s);
-inline bool needs_order(RenderMode m) { return m == RenderMode::emission_absorption; }
+inline bool needs_order(RenderMode m) {
+    return m == RenderMode::emission_absorption;
+}
 
 struct RenderOptions {
     RenderMode mode = RenderMode::emission_absorption;
-    Integrator integrator;  // exact by default
-    unsigned threads = 1;   // one horizontal band of the image per thread
+    Integrator integrator; // exact by default
+    unsigned threads = 1;  // one horizontal band of the image per thread
     Arith arith = Arith::exact;
 };
 
 struct RenderStats {
-    int64_t fragments = 0;     // (cell, pixel) segments integrated
-    int64_t eye_segments = 0;  // segments starting at the eye (t = 0) inside a cell
-    int64_t unpaired = 0;      // entries without an exit (non-convex cells; 0 for valid meshes)
+    int64_t fragments = 0;    // (cell, pixel) segments integrated
+    int64_t eye_segments = 0; // segments starting at the eye (t = 0) inside a cell
+    int64_t unpaired = 0;     // entries without an exit (non-convex cells; 0 for valid meshes)
     double seconds = 0;
     ExactStats exact;
 };
 
 class Renderer {
-public:
+  public:
     // Precomputes the view-independent face planes (as the sorter does).
     explicit Renderer(const Topology& topo);
 
@@ -54,7 +56,7 @@ public:
     Image render(const Camera& cam, const TransferFunction& tf, const std::vector<int32_t>* order,
                  const RenderOptions& opt, RenderStats* stats = nullptr) const;
 
-private:
+  private:
     const Topology& topo_;
     FacePlanes planes_;
 };
@@ -67,4 +69,4 @@ inline double eye_scalar(double t_in, double s_in, double t_out, double s_out) {
     return s_in + (s_out - s_in) * ((0.0 - t_in) / (t_out - t_in));
 }
 
-}  // namespace vo
+} // namespace vo

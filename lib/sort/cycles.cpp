@@ -1,10 +1,10 @@
 // Visibility cycles: strongly connected components, shortest witness cycles, exact re-checks.
-#include <algorithm>
-#include <limits>
-
 #include "core/check.h"
 #include "raster/coverage.h"
 #include "sort/relation_graph.h"
+
+#include <algorithm>
+#include <limits>
 
 namespace vo {
 
@@ -44,7 +44,7 @@ std::vector<int32_t> strong_components(const RelationGraph& g, int64_t& count) {
                 }
                 continue;
             }
-            if (low[v] == index[v]) {  // v roots a component
+            if (low[v] == index[v]) { // v roots a component
                 std::size_t first = scc_stack.size() - 1;
                 while (scc_stack[first] != f.v) --first;
                 bool cyclic = scc_stack.size() - first > 1 || self_loop[v];
@@ -74,7 +74,7 @@ Cycle shortest_cycle_through(const RelationGraph& g, const std::vector<int32_t>&
                              std::vector<int32_t>& stamp, int32_t mark) {
     struct Visit {
         int32_t cell, parent;
-        int64_t pos;  // cursor at the parent just after this cell was returned
+        int64_t pos; // cursor at the parent just after this cell was returned
     };
     std::vector<Visit> queue{{s, -1, 0}};
     stamp[static_cast<std::size_t>(s)] = mark;
@@ -82,15 +82,17 @@ Cycle shortest_cycle_through(const RelationGraph& g, const std::vector<int32_t>&
         int32_t u = queue[head].cell;
         int64_t pos = 0;
         for (int32_t w; (w = g.next_behind(u, pos)) >= 0;) {
-            if (w == s) {  // closing edge u -> s: s < u
+            if (w == s) { // closing edge u -> s: s < u
                 Cycle cyc;
                 cyc.cells.push_back(s);
                 cyc.steps.push_back(g.relation_before(u, pos));
-                for (auto k = static_cast<int64_t>(head); queue[static_cast<std::size_t>(k)].parent >= 0;
+                for (auto k = static_cast<int64_t>(head);
+                     queue[static_cast<std::size_t>(k)].parent >= 0;
                      k = queue[static_cast<std::size_t>(k)].parent) {
                     const Visit& vis = queue[static_cast<std::size_t>(k)];
                     cyc.cells.push_back(vis.cell);
-                    cyc.steps.push_back(g.relation_before(queue[static_cast<std::size_t>(vis.parent)].cell, vis.pos));
+                    cyc.steps.push_back(g.relation_before(
+                        queue[static_cast<std::size_t>(vis.parent)].cell, vis.pos));
                 }
                 return cyc;
             }
@@ -103,12 +105,13 @@ Cycle shortest_cycle_through(const RelationGraph& g, const std::vector<int32_t>&
     return {};
 }
 
-}  // namespace
+} // namespace
 
 std::vector<Cycle> find_cycles(const RelationGraph& g, int max_cycles, int64_t& components) {
     std::vector<int32_t> comp = strong_components(g, components);
     std::vector<int64_t> size(static_cast<std::size_t>(components), 0);
-    std::vector<std::vector<int32_t>> members(static_cast<std::size_t>(std::min<int64_t>(components, max_cycles)));
+    std::vector<std::vector<int32_t>> members(
+        static_cast<std::size_t>(std::min<int64_t>(components, max_cycles)));
     for (std::size_t c = 0; c < comp.size(); ++c) {
         if (comp[c] < 0) continue;
         ++size[static_cast<std::size_t>(comp[c])];
@@ -122,7 +125,8 @@ std::vector<Cycle> find_cycles(const RelationGraph& g, int max_cycles, int64_t& 
         Cycle best;
         for (int32_t s : members[k]) {
             Cycle c = shortest_cycle_through(g, comp, s, stamp, mark++);
-            if (!c.cells.empty() && (best.cells.empty() || c.cells.size() < best.cells.size())) best = std::move(c);
+            if (!c.cells.empty() && (best.cells.empty() || c.cells.size() < best.cells.size()))
+                best = std::move(c);
         }
         VO_CHECK_MSG(!best.cells.empty(), "a strongly connected component without a cycle");
         best.component_size = size[k];
@@ -132,13 +136,14 @@ std::vector<Cycle> find_cycles(const RelationGraph& g, int max_cycles, int64_t& 
 }
 
 bool verify_relation(const Relation& r, const Topology& topo, const Camera& cam) {
-    ExactContext ctx;  // always exact, whatever the sort used
+    ExactContext ctx; // always exact, whatever the sort used
     const auto& pts = topo.mesh().points;
     auto P = [&](int32_t v) -> const Vec3& { return pts[static_cast<std::size_t>(v)]; };
     if (r.kind == Relation::Kind::mpvo) {
-        if (r.tri < 0 || static_cast<std::size_t>(r.tri) >= topo.interior_tris().size()) return false;
+        if (r.tri < 0 || static_cast<std::size_t>(r.tri) >= topo.interior_tris().size())
+            return false;
         const InteriorTri& t = topo.interior_tris()[static_cast<std::size_t>(r.tri)];
-        Sign s = cam.facing(P(t.v[0]), P(t.v[1]), P(t.v[2]), ctx);  // + : eye on the outer side
+        Sign s = cam.facing(P(t.v[0]), P(t.v[1]), P(t.v[2]), ctx); // + : eye on the outer side
         if (r.front == t.outer && r.behind == t.inner) return s == Sign::positive;
         if (r.front == t.inner && r.behind == t.outer) return s == Sign::negative;
         return false;
@@ -147,22 +152,24 @@ bool verify_relation(const Relation& r, const Topology& topo, const Camera& cam)
     if (r.back_tri < 0 || r.front_tri < 0 || static_cast<std::size_t>(r.back_tri) >= ext.size() ||
         static_cast<std::size_t>(r.front_tri) >= ext.size())
         return false;
-    const ExteriorTri &bt = ext[static_cast<std::size_t>(r.back_tri)], &ft = ext[static_cast<std::size_t>(r.front_tri)];
+    const ExteriorTri &bt = ext[static_cast<std::size_t>(r.back_tri)],
+                      &ft = ext[static_cast<std::size_t>(r.front_tri)];
     if (bt.cell != r.front || ft.cell != r.behind) return false;
     if (r.i < 0 || r.j < 0 || r.i >= cam.width() || r.j >= cam.height()) return false;
     PixelGrid grid(cam);
     PixelRect px{r.i, r.j, r.i, r.j};
     TriangleScan sb, sf;
-    if (!sb.setup(grid, P(bt.v[0]), P(bt.v[1]), P(bt.v[2]), px, ctx) || sb.facing() != Sign::negative ||
-        !sb.covers(r.i, r.j, ctx))
+    if (!sb.setup(grid, P(bt.v[0]), P(bt.v[1]), P(bt.v[2]), px, ctx) ||
+        sb.facing() != Sign::negative || !sb.covers(r.i, r.j, ctx))
         return false;
-    if (!sf.setup(grid, P(ft.v[0]), P(ft.v[1]), P(ft.v[2]), px, ctx) || sf.facing() != Sign::positive ||
-        !sf.covers(r.i, r.j, ctx))
+    if (!sf.setup(grid, P(ft.v[0]), P(ft.v[1]), P(ft.v[2]), px, ctx) ||
+        sf.facing() != Sign::positive || !sf.covers(r.i, r.j, ctx))
         return false;
     Ray ray = cam.pixel_ray(r.i, r.j);
-    Sign order = exact::compare_hits({P(bt.v[0]), P(bt.v[1]), P(bt.v[2])}, {P(ft.v[0]), P(ft.v[1]), P(ft.v[2])},
-                                     ray.origin, ray.dir, cam.right(), -cam.up(), !cam.perspective());
-    return order != Sign::positive;  // the back face is not farther than the front face
+    Sign order = exact::compare_hits({P(bt.v[0]), P(bt.v[1]), P(bt.v[2])},
+                                     {P(ft.v[0]), P(ft.v[1]), P(ft.v[2])}, ray.origin, ray.dir,
+                                     cam.right(), -cam.up(), !cam.perspective());
+    return order != Sign::positive; // the back face is not farther than the front face
 }
 
-}  // namespace vo
+} // namespace vo

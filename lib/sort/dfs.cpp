@@ -41,7 +41,7 @@ DfsResult depth_first_order(const RelationGraph& g, const std::vector<uint8_t>& 
         while (!stack.empty()) {
             Frame& top = stack.back();
             int32_t nb = g.next_behind(top.cell, top.pos);
-            if (nb < 0) {  // every cell behind it is out: emit it
+            if (nb < 0) { // every cell behind it is out: emit it
                 state[static_cast<std::size_t>(top.cell)] = done;
                 res.order.push_back(top.cell);
                 stack.pop_back();
@@ -51,8 +51,9 @@ DfsResult depth_first_order(const RelationGraph& g, const std::vector<uint8_t>& 
             if (s == fresh) {
                 state[static_cast<std::size_t>(nb)] = open;
                 stack.push_back({nb, 0});
-            } else if (s == open) {  // a visibility cycle closes here: ignore this relation
-                if (res.broken.size() < keep_broken) res.broken.push_back(g.relation_before(top.cell, top.pos));
+            } else if (s == open) { // a visibility cycle closes here: ignore this relation
+                if (res.broken.size() < keep_broken)
+                    res.broken.push_back(g.relation_before(top.cell, top.pos));
                 ++res.broken_count;
             }
         }
@@ -69,4 +70,4 @@ DfsResult depth_first_order(const RelationGraph& g, const std::vector<uint8_t>& 
     return res;
 }
 
-}  // namespace vo
+} // namespace vo

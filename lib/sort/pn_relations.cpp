@@ -1,8 +1,8 @@
 #include "sort/pn_relations.h"
 
-#include <algorithm>
-
 #include "core/check.h"
+
+#include <algorithm>
 
 namespace vo {
 
@@ -50,14 +50,15 @@ PnGraph::PnGraph(std::size_t ncells, const std::vector<PnCollector>& parts) {
     std::vector<std::size_t> idx;
     for (std::size_t c = 0; c < ncells; ++c) {
         auto b = static_cast<std::size_t>(count[c]), e = static_cast<std::size_t>(count[c + 1]);
-        if (e - b <= 1) {  // nothing to merge
+        if (e - b <= 1) { // nothing to merge
             if (e > b) occluded_.push_back(occ[b]), evidence_.push_back(ev[b]);
             offset_[c + 1] = static_cast<int64_t>(occluded_.size());
             continue;
         }
         idx.resize(e - b);
         for (std::size_t k = b; k < e; ++k) idx[k - b] = k;
-        std::stable_sort(idx.begin(), idx.end(), [&](std::size_t x, std::size_t y) { return occ[x] < occ[y]; });
+        std::stable_sort(idx.begin(), idx.end(),
+                         [&](std::size_t x, std::size_t y) { return occ[x] < occ[y]; });
         for (std::size_t k = 0; k < idx.size(); ++k) {
             if (k > 0 && occ[idx[k]] == occ[idx[k - 1]]) continue;
             occluded_.push_back(occ[idx[k]]);
@@ -77,15 +78,18 @@ void PnGraph::validate(std::size_t ncells) const {
         VO_CHECK(occluded_.empty());
         return;
     }
-    VO_CHECK(offset_.size() == ncells + 1 && offset_.back() == static_cast<int64_t>(occluded_.size()));
+    VO_CHECK(offset_.size() == ncells + 1 &&
+             offset_.back() == static_cast<int64_t>(occluded_.size()));
     for (std::size_t c = 0; c < ncells; ++c) {
         VO_CHECK(offset_[c] <= offset_[c + 1]);
         for (int64_t k = offset_[c]; k < offset_[c + 1]; ++k) {
             VO_CHECK(occluded_[static_cast<std::size_t>(k)] >= 0 &&
                      static_cast<std::size_t>(occluded_[static_cast<std::size_t>(k)]) < ncells);
-            if (k > offset_[c]) VO_CHECK(occluded_[static_cast<std::size_t>(k)] > occluded_[static_cast<std::size_t>(k - 1)]);
+            if (k > offset_[c])
+                VO_CHECK(occluded_[static_cast<std::size_t>(k)] >
+                         occluded_[static_cast<std::size_t>(k - 1)]);
         }
     }
 }
 
-}  // namespace vo
+} // namespace vo

@@ -3,21 +3,21 @@
 // the occluding cell, duplicates removed. During Phase III every thread keeps the paper's
 // per-cell lists with move-to-front on a hit (coherent scanning finds a repeated pair at or
 // near the head); afterwards the threads' lists are merged into one CSR graph.
+#include "raster/abuffer.h"
+
 #include <cstdint>
 #include <vector>
-
-#include "raster/abuffer.h"
 
 namespace vo {
 
 struct PnEvidence {
-    int32_t back_tri, front_tri;  // exterior triangle ids
-    int32_t i, j;                 // pixel
+    int32_t back_tri, front_tri; // exterior triangle ids
+    int32_t i, j;                // pixel
 };
 
 // One thread's PN lists (move-to-front).
 class PnCollector {
-public:
+  public:
     explicit PnCollector(std::size_t ncells) : head_(ncells, -1) {}
     void add(const PnFound& p);
     int64_t found_at_head() const { return at_head_; }
@@ -27,7 +27,7 @@ public:
         return head_.capacity() * sizeof(int32_t) + nodes_.capacity() * sizeof(Node);
     }
 
-private:
+  private:
     friend class PnGraph;
     struct Node {
         int32_t occluder, occluded, next;
@@ -40,7 +40,7 @@ private:
 
 // The merged relations: for each occluding cell the cells it occludes (its dependencies).
 class PnGraph {
-public:
+  public:
     PnGraph() = default;
     PnGraph(std::size_t ncells, const std::vector<PnCollector>& parts);
 
@@ -54,10 +54,10 @@ public:
     std::size_t memory_bytes() const;
     void validate(std::size_t ncells) const;
 
-private:
+  private:
     std::vector<int64_t> offset_;
     std::vector<int32_t> occluded_;
     std::vector<PnEvidence> evidence_;
 };
 
-}  // namespace vo
+} // namespace vo

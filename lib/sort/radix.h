@@ -15,7 +15,7 @@ inline std::vector<int32_t> radix_order(const std::vector<float>& keys) {
     for (std::size_t i = 0; i < n; ++i) {
         uint32_t u;
         std::memcpy(&u, &keys[i], sizeof u);
-        k[i] = (u & 0x80000000u) ? ~u : (u | 0x80000000u);  // order-preserving map to unsigned
+        k[i] = (u & 0x80000000u) ? ~u : (u | 0x80000000u); // order-preserving map to unsigned
         idx[i] = static_cast<int32_t>(i);
     }
     for (int shift = 0; shift < 32; shift += 11) {
@@ -31,4 +31,4 @@ inline std::vector<int32_t> radix_order(const std::vector<float>& keys) {
     return idx;
 }
 
-}  // namespace vo
+} // namespace vo

@@ -3,17 +3,17 @@
 // of cell c, the cells that must precede it, are its neighbours across interior triangles whose
 // MPVO arrow points into c, then the cells on its PN list. Iterated with a cursor so that the
 // iterative DFS stores one integer per stack frame.
-#include <cstdint>
-#include <vector>
-
 #include "mesh/topology.h"
 #include "sort/pn_relations.h"
 #include "sort/sorter.h"
 
+#include <cstdint>
+#include <vector>
+
 namespace vo {
 
 class RelationGraph {
-public:
+  public:
     // arrows[t] for interior triangle t: +1 inner behind outer, -1 outer behind inner, 0 none.
     RelationGraph(const Topology& topo, const std::vector<int8_t>& arrows, const PnGraph& pn)
         : topo_(topo), arrows_(arrows), pn_(pn) {}
@@ -28,7 +28,8 @@ public:
         while (pos < nl) {
             const CellLink& l = links[pos++];
             // nb is behind c when the arrow points from nb to c.
-            if (arrows_[static_cast<std::size_t>(l.tri())] == (l.inner() ? -1 : 1)) return l.neighbour;
+            if (arrows_[static_cast<std::size_t>(l.tri())] == (l.inner() ? -1 : 1))
+                return l.neighbour;
         }
         int64_t k = pn_.begin(cc) + (pos - nl);
         if (k < pn_.end(cc)) {
@@ -41,15 +42,15 @@ public:
     // The relation (with evidence) of the neighbour returned just before cursor pos.
     Relation relation_before(int32_t c, int64_t pos) const;
 
-private:
+  private:
     const Topology& topo_;
     const std::vector<int8_t>& arrows_;
     const PnGraph& pn_;
 };
 
 struct DfsResult {
-    std::vector<int32_t> order;       // back to front
-    std::vector<Relation> broken;     // back edges ignored (first few)
+    std::vector<int32_t> order;   // back to front
+    std::vector<Relation> broken; // back edges ignored (first few)
     int64_t broken_count = 0;
     int64_t sinks = 0;
     std::size_t stack_bytes = 0;
@@ -74,4 +75,4 @@ std::vector<Cycle> find_cycles(const RelationGraph& g, int max_cycles, int64_t& 
 // front-facing triangle.
 bool verify_relation(const Relation& r, const Topology& topo, const Camera& cam);
 
-}  // namespace vo
+} // namespace vo

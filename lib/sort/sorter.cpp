@@ -34,4 +34,4 @@ void validate_order(const std::vector<int32_t>& order, std::size_t n) {
     }
 }
 
-}  // namespace vo
+} // namespace vo

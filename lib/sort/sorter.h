@@ -2,25 +2,25 @@
 // The sorter interface (ARCHITECTURE.md): every sorter takes a Topology (view-independent,
 // built once) and a view, and returns a back-to-front order of all cells with its statistics,
 // the visibility cycles it found (each with evidence) and where it broke them.
-#include <cstdint>
-#include <memory>
-#include <string>
-#include <vector>
-
 #include "mesh/topology.h"
 #include "predicates/predicates.h"
 #include "raster/abuffer.h"
 #include "view/view.h"
 
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
 namespace vo {
 
 struct SortOptions {
     unsigned threads = 1;
-    Arith arith = Arith::exact;  // float_only: the same code without exact fallbacks
-    bool force_abuffer = false;  // run Phase III even when MPVO alone is exact (convex meshes)
-    int tile = 64;               // A-buffer tile side in pixels
-    bool find_cycles = true;     // strongly connected components and witnesses on a cycle
-    int max_cycles = 16;         // witness cycles reported (components beyond are counted)
+    Arith arith = Arith::exact; // float_only: the same code without exact fallbacks
+    bool force_abuffer = false; // run Phase III even when MPVO alone is exact (convex meshes)
+    int tile = 64;              // A-buffer tile side in pixels
+    bool find_cycles = true;    // strongly connected components and witnesses on a cycle
+    int max_cycles = 16;        // witness cycles reported (components beyond are counted)
 };
 
 // One relation behind < front (front occludes behind) with its evidence.
@@ -28,17 +28,17 @@ struct Relation {
     enum class Kind : uint8_t { mpvo, pn };
     Kind kind = Kind::mpvo;
     int32_t behind = -1, front = -1;
-    int32_t tri = -1;             // mpvo: the interior triangle crossed
-    int32_t back_tri = -1;        // pn: the front cell's back-facing exterior triangle
-    int32_t front_tri = -1;       // pn: the behind cell's front-facing exterior triangle
-    int32_t i = -1, j = -1;       // pn: the pixel whose ray crosses the ray-gap
+    int32_t tri = -1;       // mpvo: the interior triangle crossed
+    int32_t back_tri = -1;  // pn: the front cell's back-facing exterior triangle
+    int32_t front_tri = -1; // pn: the behind cell's front-facing exterior triangle
+    int32_t i = -1, j = -1; // pn: the pixel whose ray crosses the ray-gap
 };
 
 struct Cycle {
-    std::vector<int32_t> cells;     // c0 < c1 < ... < c_{k-1} < c0 (each behind the next)
-    std::vector<Relation> steps;    // steps[k]: cells[k] < cells[k+1 mod size]
-    int64_t component_size = 0;     // cells in its strongly connected component
-    bool verified = false;          // every step re-checked with exact predicates
+    std::vector<int32_t> cells;  // c0 < c1 < ... < c_{k-1} < c0 (each behind the next)
+    std::vector<Relation> steps; // steps[k]: cells[k] < cells[k+1 mod size]
+    int64_t component_size = 0;  // cells in its strongly connected component
+    bool verified = false;       // every step re-checked with exact predicates
 };
 
 struct PhaseTimes {
@@ -47,35 +47,35 @@ struct PhaseTimes {
 };
 
 struct SortStats {
-    int64_t n = 0;               // cells
-    int64_t b = 0;               // exterior triangles scanned (not edge-on)
-    int64_t a = 0;               // pixels scanned over all exterior faces (fragments)
-    int64_t wh = 0;              // pixels of the A-buffer rectangle (w * h of the covered part)
+    int64_t n = 0;  // cells
+    int64_t b = 0;  // exterior triangles scanned (not edge-on)
+    int64_t a = 0;  // pixels scanned over all exterior faces (fragments)
+    int64_t wh = 0; // pixels of the A-buffer rectangle (w * h of the covered part)
     int64_t tiles = 0;
-    int64_t pn_relations = 0;    // after removing duplicates
-    int64_t pn_pairs = 0;        // before
+    int64_t pn_relations = 0; // after removing duplicates
+    int64_t pn_pairs = 0;     // before
     int64_t head_insertions = 0;
-    int64_t arrows = 0;          // interior triangles with an arrow
+    int64_t arrows = 0; // interior triangles with an arrow
     int64_t sinks = 0;
     int64_t cyclic_components = 0;
-    int64_t broken_relations = 0;  // back edges ignored to complete the order
-    bool abuffer_skipped = false;  // convex connected mesh: MPVO alone is exact
+    int64_t broken_relations = 0; // back edges ignored to complete the order
+    bool abuffer_skipped = false; // convex connected mesh: MPVO alone is exact
     PixStats pix;
     ExactStats exact;
     PhaseTimes times;
-    std::size_t peak_bytes = 0;  // the sorter's own data at its largest
+    std::size_t peak_bytes = 0; // the sorter's own data at its largest
 };
 
 struct SortResult {
-    std::vector<int32_t> order;     // cell indices, back to front (first composited first)
+    std::vector<int32_t> order; // cell indices, back to front (first composited first)
     SortStats stats;
-    std::vector<Cycle> cycles;      // witness cycles (up to SortOptions::max_cycles)
-    std::vector<Relation> broken;   // relations ignored to complete the order (first few)
+    std::vector<Cycle> cycles;    // witness cycles (up to SortOptions::max_cycles)
+    std::vector<Relation> broken; // relations ignored to complete the order (first few)
     bool cyclic() const { return stats.cyclic_components > 0 || stats.broken_relations > 0; }
 };
 
 class Sorter {
-public:
+  public:
     virtual ~Sorter() = default;
     virtual std::string name() const = 0;
     // What the order guarantees, in one sentence (for reports and --help).
@@ -90,4 +90,4 @@ std::vector<std::string> sorter_names();
 // Checks that `order` is a permutation of 0..n-1 (VO_CHECK).
 void validate_order(const std::vector<int32_t>& order, std::size_t n);
 
-}  // namespace vo
+} // namespace vo

@@ -1,14 +1,14 @@
 #include "sort/sxmpvo.h"
 
-#include <algorithm>
-#include <atomic>
-#include <cmath>
-
 #include "core/check.h"
 #include "core/parallel.h"
 #include "core/timer.h"
 #include "sort/radix.h"
 #include "sort/relation_graph.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
 
 namespace vo {
 
@@ -30,9 +30,10 @@ int64_t compute_arrows(const Topology& topo, const FacePlanes& planes, const Cam
         int64_t n = 0;
         for (std::size_t k = b; k < e; ++k) {
             const InteriorTri& tri = tris[k];
-            Sign s = facing(pl[k], pts[static_cast<std::size_t>(tri.v[0])], pts[static_cast<std::size_t>(tri.v[1])],
+            Sign s = facing(pl[k], pts[static_cast<std::size_t>(tri.v[0])],
+                            pts[static_cast<std::size_t>(tri.v[1])],
                             pts[static_cast<std::size_t>(tri.v[2])], c);
-            if (s == Sign::zero) continue;  // the eye in the face's plane: no ray crosses it
+            if (s == Sign::zero) continue; // the eye in the face's plane: no ray crosses it
             ++n;
             // Eye on the outer side: the outer cell occludes the inner one (inner < outer).
             arrows[k] = s == Sign::positive ? 1 : -1;
@@ -66,7 +67,8 @@ ExteriorPass exterior_pass(const Topology& topo, const FacePlanes& planes, const
     pass.faces.reserve(ext.size()), keys.reserve(ext.size());
     for (std::size_t k = 0; k < ext.size(); ++k) {
         const ExteriorTri& t = ext[k];
-        const Vec3 &a = pts[static_cast<std::size_t>(t.v[0])], &b = pts[static_cast<std::size_t>(t.v[1])],
+        const Vec3 &a = pts[static_cast<std::size_t>(t.v[0])],
+                   &b = pts[static_cast<std::size_t>(t.v[1])],
                    &c = pts[static_cast<std::size_t>(t.v[2])];
         Sign s = facing(planes.exterior()[k], a, b, c, ctx);
         if (s == Sign::zero) continue;
@@ -105,15 +107,20 @@ AbufferOut run_abuffer(const Topology& topo, const PixelGrid& grid, const Exteri
     auto for_tiles = [&](const PixelRect& r, auto&& fn) {
         for (int y = (r.y0 - cov.y0) / T; y <= (r.y1 - cov.y0) / T; ++y)
             for (int x = (r.x0 - cov.x0) / T; x <= (r.x1 - cov.x0) / T; ++x)
-                fn(static_cast<std::size_t>(y) * static_cast<std::size_t>(tx) + static_cast<std::size_t>(x));
+                fn(static_cast<std::size_t>(y) * static_cast<std::size_t>(tx) +
+                   static_cast<std::size_t>(x));
     };
-    for (int32_t f : pass.order) for_tiles(pass.faces[static_cast<std::size_t>(f)].rect, [&](std::size_t t) { ++bin_off[t + 1]; });
+    for (int32_t f : pass.order)
+        for_tiles(pass.faces[static_cast<std::size_t>(f)].rect,
+                  [&](std::size_t t) { ++bin_off[t + 1]; });
     for (std::size_t t = 0; t < ntiles; ++t) bin_off[t + 1] += bin_off[t];
     std::vector<int32_t> bins(static_cast<std::size_t>(bin_off.back()));
     std::vector<int64_t> fill(bin_off.begin(), bin_off.end() - 1);
     for (int32_t f : pass.order)
-        for_tiles(pass.faces[static_cast<std::size_t>(f)].rect, [&](std::size_t t) { bins[static_cast<std::size_t>(fill[t]++)] = f; });
-    const unsigned nthreads = std::max(1u, std::min<unsigned>(opt.threads, static_cast<unsigned>(ntiles)));
+        for_tiles(pass.faces[static_cast<std::size_t>(f)].rect,
+                  [&](std::size_t t) { bins[static_cast<std::size_t>(fill[t]++)] = f; });
+    const unsigned nthreads =
+        std::max(1u, std::min<unsigned>(opt.threads, static_cast<unsigned>(ntiles)));
     std::vector<PnCollector> pn(nthreads, PnCollector(topo.num_cells()));
     std::vector<PixStats> stats(nthreads);
     std::vector<ExactContext> ctxs(nthreads, ExactContext{opt.arith, {}});
@@ -122,12 +129,14 @@ AbufferOut run_abuffer(const Topology& topo, const PixelGrid& grid, const Exteri
     parallel_for(nthreads, nthreads, [&](std::size_t, std::size_t, unsigned th) {
         PixTile tile;
         for (std::size_t t; (t = next.fetch_add(1)) < ntiles;) {
-            int x = static_cast<int>(t % static_cast<std::size_t>(tx)), y = static_cast<int>(t / static_cast<std::size_t>(tx));
+            int x = static_cast<int>(t % static_cast<std::size_t>(tx)),
+                y = static_cast<int>(t / static_cast<std::size_t>(tx));
             PixelRect r{cov.x0 + x * T, cov.y0 + y * T, std::min(cov.x1, cov.x0 + x * T + T - 1),
                         std::min(cov.y1, cov.y0 + y * T + T - 1)};
             auto b = static_cast<std::size_t>(bin_off[t]);
-            tile.run(grid, r, pass.faces, bins.data() + b, static_cast<std::size_t>(bin_off[t + 1]) - b, ctxs[th],
-                     stats[th], [&](const PnFound& p) { pn[th].add(p); });
+            tile.run(grid, r, pass.faces, bins.data() + b,
+                     static_cast<std::size_t>(bin_off[t + 1]) - b, ctxs[th], stats[th],
+                     [&](const PnFound& p) { pn[th].add(p); });
             tile_bytes[th] = std::max(tile_bytes[th], tile.memory_bytes());
         }
     });
@@ -136,21 +145,22 @@ AbufferOut run_abuffer(const Topology& topo, const PixelGrid& grid, const Exteri
         out.pix += stats[th], out.exact += ctxs[th].stats;
         out.bytes += tile_bytes[th] + pn[th].memory_bytes();
     }
-    out.bytes += (bin_off.capacity() + fill.capacity()) * sizeof(int64_t) + bins.capacity() * sizeof(int32_t) +
-                 out.pn.memory_bytes();
+    out.bytes += (bin_off.capacity() + fill.capacity()) * sizeof(int64_t) +
+                 bins.capacity() * sizeof(int32_t) + out.pn.memory_bytes();
     return out;
 }
 
-}  // namespace
+} // namespace
 
 SxmpvoSorter::SxmpvoSorter(const Topology& topo, bool use_abuffer)
     : topo_(topo), planes_(topo), use_abuffer_(use_abuffer) {}
 
 std::string SxmpvoSorter::guarantee() const {
-    return use_abuffer_
-               ? "image-space correct for every acyclic view: at every pixel centre each cell precedes "
-                 "the cells that occlude it; cycles are reported with evidence"
-               : "exact for convex connected meshes (MPVO); misses relations across ray-gaps otherwise";
+    return use_abuffer_ ? "image-space correct for every acyclic view: at every pixel centre each "
+                          "cell precedes "
+                          "the cells that occlude it; cycles are reported with evidence"
+                        : "exact for convex connected meshes (MPVO); misses relations across "
+                          "ray-gaps otherwise";
 }
 
 SortResult SxmpvoSorter::sort(const Camera& cam, const SortOptions& opt) const {
@@ -174,14 +184,14 @@ SortResult SxmpvoSorter::sort(const Camera& cam, const SortOptions& opt) const {
         st.b = static_cast<int64_t>(pass.faces.size());
         AbufferOut ab = run_abuffer(topo_, grid, pass, opt);
         pn = std::move(ab.pn);
-        for (std::size_t c = 0; c < pn.relations(); ++c) has_front[static_cast<std::size_t>(pn.occluded(static_cast<int64_t>(c)))] = 1;
+        for (std::size_t c = 0; c < pn.relations(); ++c)
+            has_front[static_cast<std::size_t>(pn.occluded(static_cast<int64_t>(c)))] = 1;
         st.pix = ab.pix, st.a = ab.pix.fragments, st.wh = ab.wh, st.tiles = ab.tiles;
         st.head_insertions = ab.pix.head_insertions, st.pn_pairs = ab.pix.pairs;
         st.pn_relations = static_cast<int64_t>(pn.relations());
         ctx.stats += ab.exact;
-        bytes += pass.faces.capacity() * sizeof(PixFace) +
-                 pass.order.capacity() * sizeof(int32_t) + ab.bytes + grid.width() * sizeof(Vec3) +
-                 grid.height() * sizeof(Vec3);
+        bytes += pass.faces.capacity() * sizeof(PixFace) + pass.order.capacity() * sizeof(int32_t) +
+                 ab.bytes + grid.width() * sizeof(Vec3) + grid.height() * sizeof(Vec3);
         st.times.abuffer = clock.lap();
     }
 
@@ -197,7 +207,8 @@ SortResult SxmpvoSorter::sort(const Camera& cam, const SortOptions& opt) const {
         res.cycles = find_cycles(graph, opt.max_cycles, st.cyclic_components);
         for (Cycle& c : res.cycles) {
             c.verified = true;
-            for (const Relation& r : c.steps) c.verified = c.verified && verify_relation(r, topo_, cam);
+            for (const Relation& r : c.steps)
+                c.verified = c.verified && verify_relation(r, topo_, cam);
         }
         st.times.cycles = clock.lap();
     }
@@ -205,4 +216,4 @@ SortResult SxmpvoSorter::sort(const Camera& cam, const SortOptions& opt) const {
     return res;
 }
 
-}  // namespace vo
+} // namespace vo

@@ -11,7 +11,7 @@
 namespace vo {
 
 class SxmpvoSorter : public Sorter {
-public:
+  public:
     // Precomputes the view-independent face planes (paid once for many views).
     explicit SxmpvoSorter(const Topology& topo, bool use_abuffer = true);
     std::string name() const override { return use_abuffer_ ? "sxmpvo" : "mpvo"; }
@@ -20,7 +20,7 @@ public:
 
     const FacePlanes& planes() const { return planes_; }
 
-private:
+  private:
     const Topology& topo_;
     FacePlanes planes_;
     bool use_abuffer_;
@@ -33,4 +33,4 @@ int64_t compute_arrows(const Topology& topo, const FacePlanes& planes, const Cam
                        unsigned threads, std::vector<int8_t>& arrows,
                        std::vector<uint8_t>& has_front, ExactContext& ctx);
 
-}  // namespace vo
+} // namespace vo

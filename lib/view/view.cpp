@@ -1,10 +1,10 @@
 #include "view/view.h"
 
-#include <cmath>
-#include <numbers>
-
 #include "core/error.h"
 #include "core/limits.h"
+
+#include <cmath>
+#include <numbers>
 
 namespace vo {
 
@@ -39,7 +39,7 @@ Vec3 vec3_at(const Json& j, const std::string& source, const std::string& key) {
     return v;
 }
 
-}  // namespace
+} // namespace
 
 View view_from_json(const Json& j, const std::string& source) {
     if (!j.is_object()) throw InputError(source, "", "a view must be a JSON object");
@@ -47,36 +47,48 @@ View view_from_json(const Json& j, const std::string& source) {
     bool has_w = false, has_h = false, has_eye = false, has_target = false, has_fov = false,
          has_oh = false;
     for (const auto& [key, val] : j.as_object()) {
-        if (key == "width") v.width = integer_at(val, source, key), has_w = true;
-        else if (key == "height") v.height = integer_at(val, source, key), has_h = true;
-        else if (key == "eye") v.eye = vec3_at(val, source, key), has_eye = true;
-        else if (key == "target") v.target = vec3_at(val, source, key), has_target = true;
-        else if (key == "up") v.up = vec3_at(val, source, key);
-        else if (key == "fovy_deg") v.fovy_deg = number_at(val, source, key), has_fov = true;
-        else if (key == "ortho_height") v.ortho_height = number_at(val, source, key), has_oh = true;
+        if (key == "width")
+            v.width = integer_at(val, source, key), has_w = true;
+        else if (key == "height")
+            v.height = integer_at(val, source, key), has_h = true;
+        else if (key == "eye")
+            v.eye = vec3_at(val, source, key), has_eye = true;
+        else if (key == "target")
+            v.target = vec3_at(val, source, key), has_target = true;
+        else if (key == "up")
+            v.up = vec3_at(val, source, key);
+        else if (key == "fovy_deg")
+            v.fovy_deg = number_at(val, source, key), has_fov = true;
+        else if (key == "ortho_height")
+            v.ortho_height = number_at(val, source, key), has_oh = true;
         else if (key == "projection") {
             if (!val.is_string()) throw InputError(source, "key 'projection'", "expected a string");
-            if (val.as_string() == "perspective") v.projection = Projection::perspective;
-            else if (val.as_string() == "orthographic") v.projection = Projection::orthographic;
+            if (val.as_string() == "perspective")
+                v.projection = Projection::perspective;
+            else if (val.as_string() == "orthographic")
+                v.projection = Projection::orthographic;
             else
                 throw InputError(source, "key 'projection'",
                                  "expected \"perspective\" or \"orthographic\", found \"" +
                                      val.as_string() + "\"");
         } else if (key == "name" || key == "comment" || (!key.empty() && key[0] == '_')) {
-            continue;  // annotations are allowed
+            continue; // annotations are allowed
         } else {
             throw InputError(source, "key '" + key + "'", "unknown key in a view");
         }
     }
     if (!has_w || !has_h) throw InputError(source, "", "a view needs \"width\" and \"height\"");
-    if (!has_eye || !has_target) throw InputError(source, "", "a view needs \"eye\" and \"target\"");
+    if (!has_eye || !has_target)
+        throw InputError(source, "", "a view needs \"eye\" and \"target\"");
     if (v.projection == Projection::orthographic && !has_oh)
         throw InputError(source, "", "an orthographic view needs \"ortho_height\"");
     if (v.projection == Projection::orthographic && has_fov)
-        throw InputError(source, "key 'fovy_deg'", "an orthographic view takes \"ortho_height\", not \"fovy_deg\"");
+        throw InputError(source, "key 'fovy_deg'",
+                         "an orthographic view takes \"ortho_height\", not \"fovy_deg\"");
     if (v.projection == Projection::perspective && has_oh)
-        throw InputError(source, "key 'ortho_height'", "a perspective view takes \"fovy_deg\", not \"ortho_height\"");
-    Camera check(v, source);  // validates ranges and the frame
+        throw InputError(source, "key 'ortho_height'",
+                         "a perspective view takes \"fovy_deg\", not \"ortho_height\"");
+    Camera check(v, source); // validates ranges and the frame
     return v;
 }
 
@@ -94,8 +106,10 @@ void write_view(JsonWriter& w, const View& v) {
     vec("target", v.target);
     vec("up", v.up);
     w.field("projection", to_string(v.projection));
-    if (v.projection == Projection::perspective) w.field("fovy_deg", v.fovy_deg);
-    else w.field("ortho_height", v.ortho_height);
+    if (v.projection == Projection::perspective)
+        w.field("fovy_deg", v.fovy_deg);
+    else
+        w.field("ortho_height", v.ortho_height);
     w.end_object();
 }
 
@@ -115,7 +129,8 @@ Camera::Camera(const View& v, const std::string& source) : view_(v) {
         static_cast<std::uint64_t>(v.height) > lim.max_image_side ||
         static_cast<std::uint64_t>(v.width) * static_cast<std::uint64_t>(v.height) > lim.max_pixels)
         bad("width", "image of " + std::to_string(v.width) + "x" + std::to_string(v.height) +
-                         " pixels exceeds the limit of " + std::to_string(lim.max_pixels) + " pixels");
+                         " pixels exceeds the limit of " + std::to_string(lim.max_pixels) +
+                         " pixels");
     if (!is_finite(v.eye)) bad("eye", "non-finite coordinate");
     if (!is_finite(v.target)) bad("target", "non-finite coordinate");
     if (!is_finite(v.up)) bad("up", "non-finite coordinate");
@@ -190,4 +205,4 @@ std::vector<Vec3> sphere_directions(int n) {
     return dirs;
 }
 
-}  // namespace vo
+} // namespace vo

@@ -2,13 +2,13 @@
 // Views and the camera of SPEC §1. Camera::pixel_ray is THE pixel-ray function: the A-buffer,
 // the renderer and the oracle all use it (or the column/row decomposition below, which
 // reproduces it bit for bit), so that "exact" means exact for the same ray of doubles everywhere.
-#include <string>
-#include <vector>
-
 #include "core/json.h"
 #include "core/sign.h"
 #include "core/vec.h"
 #include "predicates/predicates.h"
+
+#include <string>
+#include <vector>
 
 namespace vo {
 
@@ -20,8 +20,8 @@ struct View {
     int width = 512, height = 512;
     Vec3 eye{0, 0, 5}, target{0, 0, 0}, up{0, 0, 1};
     Projection projection = Projection::perspective;
-    double fovy_deg = 30.0;     // perspective
-    double ortho_height = 1.0;  // orthographic: world-space image height
+    double fovy_deg = 30.0;    // perspective
+    double ortho_height = 1.0; // orthographic: world-space image height
 };
 
 // Parses a view from JSON text (`source` names it in messages). Throws InputError on a missing
@@ -36,7 +36,7 @@ struct Ray {
 };
 
 class Camera {
-public:
+  public:
     // Validates the view (throws InputError "source: key: what") and builds the frame
     // f = normalize(target - eye), r = normalize(f x up), u = r x f, all in double.
     explicit Camera(const View& v, const std::string& source = "view");
@@ -58,7 +58,9 @@ public:
         return perspective() ? Ray{view_.eye, v} : Ray{v, f_};
     }
     // perspective: f + cx(i) r; orthographic: eye + cx(i) r.
-    Vec3 column_base(int i) const { return (perspective() ? f_ : view_.eye) + column_factor(i) * r_; }
+    Vec3 column_base(int i) const {
+        return (perspective() ? f_ : view_.eye) + column_factor(i) * r_;
+    }
     Vec3 row_offset(int j) const { return row_factor(j) * u_; }
     // cx(i) = (nx aspect) s, cy(j) = ny s, s = tan(fovy/2) or ortho_height/2.
     double column_factor(int i) const {
@@ -69,8 +71,8 @@ public:
         double ny = 1.0 - 2.0 * (j + 0.5) / view_.height;
         return ny * scale_;
     }
-    double aspect() const { return aspect_; }  // width / height
-    double scale() const { return scale_; }    // tan(fovy/2), or ortho_height/2
+    double aspect() const { return aspect_; } // width / height
+    double scale() const { return scale_; }   // tan(fovy/2), or ortho_height/2
 
     // Approximate: continuous raster coordinates of a point (x right, y down, pixel centres at
     // half-integers) and its depth (p - eye) . f. For bounding boxes only.
@@ -84,7 +86,7 @@ public:
         return perspective() ? orient3d(a, b, c, view_.eye, ctx) : -orient_dir(a, b, c, f_, ctx);
     }
 
-private:
+  private:
     View view_;
     Vec3 f_, r_, u_;
     double aspect_ = 1, scale_ = 1;
@@ -98,4 +100,4 @@ View framed_view(const Bounds3& box, Vec3 dir, int width, int height, Projection
 // N view directions spread evenly on the unit sphere (Fibonacci lattice), deterministic.
 std::vector<Vec3> sphere_directions(int n);
 
-}  // namespace vo
+} // namespace vo

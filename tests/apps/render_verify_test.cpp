@@ -25,7 +25,8 @@ TEST(Render, WritesPngNpyAndPfm) {
     std::string mesh = gen("helix", {"--cells", "6000"});
     for (const char* ext : {".png", ".npy", ".pfm"}) {
         std::string img = scratch(std::string("helix") + ext);
-        RunResult r = run_visorder({"render", mesh, "--view", "auto:0,1,0.3", "--size", "48x40", "--tf", "helix", "--out", img});
+        RunResult r = run_visorder({"render", mesh, "--view", "auto:0,1,0.3", "--size", "48x40",
+                                    "--tf", "helix", "--out", img});
         EXPECT_EXIT_CODE(r, 0);
         EXPECT_TRUE(file_exists(img)) << img;
     }
@@ -40,14 +41,14 @@ TEST(Render, WritesPngNpyAndPfm) {
 
 TEST(Render, XrayRunsNoSortAndRejectsAnOrder) {
     std::string mesh = gen("slabs", {"--nx", "4", "--ny", "4", "--nz", "8", "--gaps", "2"});
-    RunResult r = run_visorder({"render", mesh, "--view", "auto", "--size", "32x32", "--mode", "xray",
-                                "--out", scratch("x.npy"), "--json"});
+    RunResult r = run_visorder({"render", mesh, "--view", "auto", "--size", "32x32", "--mode",
+                                "xray", "--out", scratch("x.npy"), "--json"});
     EXPECT_EXIT_CODE(r, 0);
     Json j = parse_json(r);
     EXPECT_EQ(member_at(j, "order")->as_string(), "");
-    EXPECT_EQ(number_at(j, "times_s.sort"), number_at(j, "times_s.sort"));  // present
-    RunResult bad = run_visorder({"render", mesh, "--view", "auto", "--mode", "mip", "--sorter", "sxmpvo",
-                                  "--out", scratch("m.npy")});
+    EXPECT_EQ(number_at(j, "times_s.sort"), number_at(j, "times_s.sort")); // present
+    RunResult bad = run_visorder({"render", mesh, "--view", "auto", "--mode", "mip", "--sorter",
+                                  "sxmpvo", "--out", scratch("m.npy")});
     EXPECT_EXIT_CODE(bad, 2);
     RunResult ext = run_visorder({"render", mesh, "--view", "auto", "--out", scratch("x.jpg")});
     EXPECT_EXIT_CODE(ext, 2);
@@ -55,10 +56,11 @@ TEST(Render, XrayRunsNoSortAndRejectsAnOrder) {
 
 // SXMPVO orders verify with zero violations and an image bit-identical to the oracle's.
 TEST(Verify, SxmpvoPassesWithABitIdenticalImage) {
-    std::string mesh = gen("slabs", {"--nx", "5", "--ny", "4", "--nz", "9", "--gaps", "2", "--rx", "30", "--ry", "20"});
+    std::string mesh = gen("slabs", {"--nx", "5", "--ny", "4", "--nz", "9", "--gaps", "2", "--rx",
+                                     "30", "--ry", "20"});
     std::string junit = scratch("verify.xml");
-    RunResult r = run_visorder({"verify", mesh, "--view", "auto:0.3,0.2,1", "--size", "64x48", "--json",
-                                "--junit", junit, "--images", scratch("img")});
+    RunResult r = run_visorder({"verify", mesh, "--view", "auto:0.3,0.2,1", "--size", "64x48",
+                                "--json", "--junit", junit, "--images", scratch("img")});
     EXPECT_EXIT_CODE(r, 0);
     Json j = parse_json(r);
     EXPECT_TRUE(member_at(j, "ok")->as_bool());
@@ -76,7 +78,9 @@ TEST(Verify, SxmpvoPassesWithABitIdenticalImage) {
 TEST(Verify, AUsersWrongOrderFails) {
     std::string mesh = gen("slabs", {"--nx", "4", "--ny", "4", "--nz", "8", "--gaps", "3"});
     std::string order = scratch("order.txt");
-    EXPECT_EXIT_CODE(run_visorder({"sort", mesh, "--view", "auto:0,0.2,1", "--size", "40x40", "--order", order}), 0);
+    EXPECT_EXIT_CODE(
+        run_visorder({"sort", mesh, "--view", "auto:0,0.2,1", "--size", "40x40", "--order", order}),
+        0);
     std::string text = read_file(order), reversed;
     std::vector<std::string> lines;
     for (std::size_t a = 0, b; a < text.size(); a = b + 1) {
@@ -87,8 +91,8 @@ TEST(Verify, AUsersWrongOrderFails) {
     for (auto it = lines.rbegin(); it != lines.rend(); ++it) reversed += *it + "\n";
     write_file(order, reversed);
     std::string junit = scratch("v.xml");
-    RunResult r = run_visorder({"verify", mesh, "--view", "auto:0,0.2,1", "--size", "40x40", "--order", order,
-                                "--junit", junit});
+    RunResult r = run_visorder({"verify", mesh, "--view", "auto:0,0.2,1", "--size", "40x40",
+                                "--order", order, "--junit", junit});
     EXPECT_EXIT_CODE(r, 1);
     EXPECT_NE(r.out.find("is nearer than cell"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("FAIL"), std::string::npos);
@@ -99,15 +103,16 @@ TEST(Verify, AUsersWrongOrderFails) {
 
 TEST(Verify, CyclicViewIsReportedNeverPassed) {
     std::string mesh = gen("sticks", {});
-    RunResult r = run_visorder({"verify", mesh, "--view", "auto:0,0,1", "--size", "48x48", "--no-images"});
+    RunResult r =
+        run_visorder({"verify", mesh, "--view", "auto:0,0,1", "--size", "48x48", "--no-images"});
     EXPECT_EXIT_CODE(r, 1);
     EXPECT_NE(r.out.find("reported"), std::string::npos) << r.out;
 }
 
 TEST(Oracle, WritesImageAndLists) {
     std::string mesh = source_path("meshes/two_tets.vtk"), lists = scratch("lists.csv");
-    RunResult r = run_visorder({"oracle", mesh, "--view", "auto", "--size", "24x24", "--out", scratch("o.npy"),
-                                "--lists", lists, "--json"});
+    RunResult r = run_visorder({"oracle", mesh, "--view", "auto", "--size", "24x24", "--out",
+                                scratch("o.npy"), "--lists", lists, "--json"});
     EXPECT_EXIT_CODE(r, 0);
     std::string csv = read_file(lists);
     EXPECT_EQ(csv.rfind("i,j,cell,t_in,t_out,s_in,s_out\n", 0), 0u);

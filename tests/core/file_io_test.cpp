@@ -1,11 +1,10 @@
-#include <gtest/gtest.h>
+#include "core/error.h"
+#include "core/file_io.h"
 
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <sstream>
-
-#include "core/error.h"
-#include "core/file_io.h"
 
 using namespace vo;
 namespace fs = std::filesystem;

@@ -1,13 +1,13 @@
-#include <gtest/gtest.h>
-
 #include "core/error.h"
 #include "core/json.h"
+
+#include <gtest/gtest.h>
 
 using namespace vo;
 
 TEST(Json, ParsesNestedDocument) {
-    Json j = Json::parse(R"({"a": [1, 2.5e3, -0.25], "b": {"c": "x\u00e9\n"}, "d": true, "e": null})",
-                         "t");
+    Json j = Json::parse(
+        R"({"a": [1, 2.5e3, -0.25], "b": {"c": "x\u00e9\n"}, "d": true, "e": null})", "t");
     ASSERT_TRUE(j.is_object());
     const Json* a = j.find("a");
     ASSERT_NE(a, nullptr);
@@ -67,7 +67,7 @@ TEST(JsonWriter, RoundTripsThroughTheParser) {
         .end_object();
     Json j = Json::parse(w.str(), "w");
     EXPECT_EQ(j.find("n")->as_number(), 12936);
-    EXPECT_EQ(j.find("x")->as_number(), 0.1);  // shortest round-trip is exact
+    EXPECT_EQ(j.find("x")->as_number(), 0.1); // shortest round-trip is exact
     EXPECT_EQ(j.find("big")->as_number(), 1e300);
     EXPECT_EQ(j.find("s")->as_string(), "a\"b\\c\td");
     EXPECT_EQ(j.find("list")->as_array().size(), 3u);

@@ -1,7 +1,7 @@
-#include <gtest/gtest.h>
-
 #include "core/sign.h"
 #include "core/vec.h"
+
+#include <gtest/gtest.h>
 
 using namespace vo;
 

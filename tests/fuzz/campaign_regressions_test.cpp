@@ -5,6 +5,9 @@
 #ifdef VISORDER_WITH_CAMPAIGN
 #include "core/error.h"
 #include "families/registry.h"
+#ifdef VISORDER_HAVE_TETGEN
+#include "families/tetgen/tetgen_run.h"
+#endif
 #include "mesh/topology.h"
 #include "oracle/oracle.h"
 #include "oracle/oracle_image.h"
@@ -159,9 +162,11 @@ TEST(FuzzRegression, HelixParametersTheGeneratorAcceptsGiveValidMeshes) {
     int accepted = 0;
     for (const char* pitch : {"2.5", "25", "250", "2500", "827300"}) {
         for (const char* tube : {"0.5", "1.2", "1.846"}) {
-            std::map<std::string, std::string> params = {
-                {"cells", "793"}, {"ring", "2"}, {"pitch", pitch}, {"tube-radius", tube},
-                {"outer-radius", "11.59"}};
+            std::map<std::string, std::string> params = {{"cells", "793"},
+                                                         {"ring", "2"},
+                                                         {"pitch", pitch},
+                                                         {"tube-radius", tube},
+                                                         {"outer-radius", "11.59"}};
             Mesh m;
             try {
                 m = families::generate("helix", params, 0);
@@ -210,8 +215,9 @@ TEST(FuzzRegression, StiffSliversDoNotOverlap) {
 // contract: TetGen had put a Steiner point on a stick's face, so the filler's three triangles and
 // the stick's one did not match. The generator now checks that its cells fill the box exactly
 // once (Topology accepts the mesh and every exterior triangle lies in a face of the box), retries
-// with other switches and margins, and refuses (UsageError) when every attempt fails, as it does
-// for this seed. Shrunk: two tetrahedra, one pixel.
+// with larger margins, and refuses (UsageError) when every attempt fails, as it does for this
+// seed. Sanitizer builds run TetGen in-process, where its crashes on some seeds would end the
+// test binary: there only the release build runs this. Shrunk: two tetrahedra, one pixel.
 static Mesh embedded_cycle(const char* margin, const char* thickness, uint64_t seed) {
     return families::generate("cyclic",
                               {{"cell", "tet"},
@@ -224,6 +230,11 @@ static Mesh embedded_cycle(const char* margin, const char* thickness, uint64_t s
 }
 
 TEST(FuzzRegression, EmbeddedCycleCellsDoNotOverlap) {
+#ifndef VISORDER_HAVE_TETGEN
+    GTEST_SKIP() << "built without TetGen";
+#else
+    if (!families::kIsolateTetgen) GTEST_SKIP() << "TetGen runs in-process in sanitizer builds";
+#endif
     View v;
     v.width = 1, v.height = 1;
     v.eye = {4.22, 12.7, 17.6}, v.target = {2.49, -1.88, 1.77}, v.up = {0, 0, 1};
@@ -244,7 +255,7 @@ TEST(FuzzRegression, EmbeddedCycleCellsDoNotOverlap) {
         w.width = w.height = 8, w.ortho_height = 12, w.target = {0, 0, 0};
         EXPECT_EQ(oracle.trace(Camera(w), 1).stats.overlapping_pairs, 0u) << "seed " << seed;
     }
-    EXPECT_GE(made, 36); // the refusals are rare (5 of 200 seeds at margin 2.4, thickness 0.21)
+    EXPECT_GE(made, 36); // the refusals are rare (about 1 seed in 100)
 }
 
 // Campaign seed 5, case 785: TetGen 1.5 aborts inside the `cyclic` family's embedded variant
@@ -252,6 +263,12 @@ TEST(FuzzRegression, EmbeddedCycleCellsDoNotOverlap) {
 // process; seed 9, case 152: a SIGSEGV in TetGen (margin 2.404, thickness 0.2151). The generator
 // must refuse what TetGen cannot mesh instead. Each runs in a child process.
 TEST(FuzzRegressionDeathTest, EmbeddedCycleGeneratorDoesNotCrash) {
+#ifdef VISORDER_HAVE_TETGEN
+    if (!families::kIsolateTetgen)
+        GTEST_SKIP() << "TetGen runs in-process in sanitizer builds (not fork-safe there)";
+#else
+    GTEST_SKIP() << "built without TetGen";
+#endif
     auto make = [](const char* margin, const char* thickness, uint64_t seed) {
         Mesh m = embedded_cycle(margin, thickness, seed);
         std::exit(m.num_cells() > 0 ? 0 : 1);
@@ -274,12 +291,14 @@ TEST(FuzzRegression, RayThroughAVertexOnlyTouchesTheCell) {
         {0x1.92bec33301886p+0, -0x1.bc40ec19c536ep-51, 0x1.ad413cccfe77ap+0},
         {0x1.36a09e667f3bdp+1, -0x1.56a450551d649p-50, 0x1.ad413cccfe77ap+0},
     };
-    m.point_scalars = {0x1.faae6f0b71ab2p-3, 0x1.5ef6aa6583d78p-3, 0x1.5ef6aa6583d78p-3, 0x1.5ef6aa6583d78p-3};
+    m.point_scalars = {0x1.faae6f0b71ab2p-3, 0x1.5ef6aa6583d78p-3, 0x1.5ef6aa6583d78p-3,
+                       0x1.5ef6aa6583d78p-3};
     m.scalar_name = "scalar";
     m.add_cell(CellType::tetra, {0, 1, 2, 3});
     View v;
     v.width = 1, v.height = 1;
-    v.eye = {0x1.b6a09e667f3bdp+1, -0x1.56a450551d649p-50, 0x1.ad413cccfe77ap+0}, v.target = {0x1.36a09e667f3bdp+1, -0x1.56a450551d649p-50, 0x1.ad413cccfe77ap+0};
+    v.eye = {0x1.b6a09e667f3bdp+1, -0x1.56a450551d649p-50, 0x1.ad413cccfe77ap+0},
+    v.target = {0x1.36a09e667f3bdp+1, -0x1.56a450551d649p-50, 0x1.ad413cccfe77ap+0};
     v.up = {0x0p+0, 0x0p+0, 0x1p+0};
     v.fovy_deg = 0x1.ep+5;
     PixelLists lists;
@@ -305,7 +324,8 @@ TEST(FuzzRegression, RoundingMisorderedEndsAreRepairedAsTheOracleDoes) {
         {-0x1.dcd650008accbp+29, -0x1.685f36003b134p-1, 0x1.2233333333333p+8},
         {-0x1.dcd650008accbp+29, -0x1.685f36003b132p-1, 0x1.2333333333333p+8},
     };
-    m.point_scalars = {0x1.5912239c0efcdp-1, 0x1.6c6ce2bd293bcp-1, 0x1.8657923b8ee22p-1, 0x1.4263d43e4cb4dp-1, 0x1.001910c0182fep-1, 0x1.32997edcd6b7ep-4};
+    m.point_scalars = {0x1.5912239c0efcdp-1, 0x1.6c6ce2bd293bcp-1, 0x1.8657923b8ee22p-1,
+                       0x1.4263d43e4cb4dp-1, 0x1.001910c0182fep-1, 0x1.32997edcd6b7ep-4};
     m.scalar_name = "scalar";
     m.add_cell(CellType::tetra, {0, 1, 2, 4});
     m.add_cell(CellType::tetra, {1, 4, 3, 5});
@@ -337,14 +357,16 @@ TEST(FuzzRegression, ThreeMisorderedEndsAreRepairedAsTheOracleDoes) {
         {-0x1.f6a09e667f3bdp+1, 0x1.5a84d0b3eb8acp-49, 0x1.ad413cccfe77ap+0},
         {-0x1.636948017480fp+1, -0x1.6369480174811p+1, 0x1.fd413cccfe77ap+0},
     };
-    m.point_scalars = {0x1.661ac3e1995dp-1, 0x1.4f8938fc1287bp-1, 0x1.4f8938fc1287bp-1, 0x1.4f8938fc1287bp-1, 0x1.4f8938fc1287bp-1, 0x1.738d5ec068472p-1};
+    m.point_scalars = {0x1.661ac3e1995dp-1,  0x1.4f8938fc1287bp-1, 0x1.4f8938fc1287bp-1,
+                       0x1.4f8938fc1287bp-1, 0x1.4f8938fc1287bp-1, 0x1.738d5ec068472p-1};
     m.scalar_name = "scalar";
     m.add_cell(CellType::tetra, {0, 3, 1, 4});
     m.add_cell(CellType::tetra, {1, 2, 4, 5});
     m.add_cell(CellType::tetra, {1, 4, 3, 5});
     View v;
     v.width = 17, v.height = 17;
-    v.eye = {-0x1.f6a09e667f3bdp+1, 0x1.56a1342cfae2bp-47, 0x1.ad413cccfe77ap+0}, v.target = {-0x1.f6a09e667f3bdp+1, 0x1.5a84d0b3eb8acp-49, 0x1.ad413cccfe77ap+0};
+    v.eye = {-0x1.f6a09e667f3bdp+1, 0x1.56a1342cfae2bp-47, 0x1.ad413cccfe77ap+0},
+    v.target = {-0x1.f6a09e667f3bdp+1, 0x1.5a84d0b3eb8acp-49, 0x1.ad413cccfe77ap+0};
     v.up = {0x0p+0, 0x0p+0, 0x1p+0};
     v.fovy_deg = 0x1.ep+5;
     PixelLists lists;

@@ -1,14 +1,13 @@
 // The family registry, parameters, the portable RNG and invariants every family must meet.
-#include <gtest/gtest.h>
-
-#include <cmath>
-
 #include "core/error.h"
 #include "families/detmath.h"
 #include "families/registry.h"
 #include "families/rng.h"
 #include "families/slabs.h"
 #include "mesh_checks.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::families;
@@ -41,7 +40,7 @@ uint64_t fingerprint(const Mesh& m) {
     return h;
 }
 
-}  // namespace
+} // namespace
 
 // Reference values: SplitMix64 from state 0 (published), and xoshiro256** seeded by it, as
 // computed by an independent Python implementation of both algorithms.
@@ -131,13 +130,13 @@ TEST(Params, BadValuesAreUsageErrorsNamingTheParameter) {
     bad("slabs", "gap-width", "-1");
     bad("slabs", "gap-width", "nan");
     bad("slabs", "scale", "inf");
-    bad("slabs", "scale", "0");  // exclusive lower bound
+    bad("slabs", "scale", "0"); // exclusive lower bound
     bad("slabs", "jitter", "0.5");
-    bad("slabs", "gaps", "20");  // more gaps than the default nz - 1 = 19
+    bad("slabs", "gaps", "20"); // more gaps than the default nz - 1 = 19
     bad("sticks", "count", "2");
     bad("sticks", "cell", "wedge");
     bad("spheres", "inverted", "some");
-    bad("helix", "tube-radius", "3");  // larger than the inner radius
+    bad("helix", "tube-radius", "3"); // larger than the inner radius
 }
 
 TEST(Params, RangeTextIsReadable) {
@@ -185,8 +184,12 @@ TEST(Registry, GenerateMatchesTypedEntryPoint) {
     p.nx = 3, p.ny = 2, p.nz = 5, p.gaps = 1, p.gap_width = 0.25, p.jitter = 0.05, p.seed = 9;
     Mesh typed = make_slabs(p);
     Mesh named = generate("slabs",
-                          {{"nx", "3"}, {"ny", "2"}, {"nz", "5"}, {"gaps", "1"},
-                           {"gap-width", "0.25"}, {"jitter", "0.05"}},
+                          {{"nx", "3"},
+                           {"ny", "2"},
+                           {"nz", "5"},
+                           {"gaps", "1"},
+                           {"gap-width", "0.25"},
+                           {"jitter", "0.05"}},
                           9);
     EXPECT_TRUE(same_arrays(typed, named));
     EXPECT_EQ(named.source, "gen slabs --seed 9");
@@ -246,11 +249,10 @@ TEST_P(EveryFamily, ScalarIsNonConstantAndFinite) {
 // operations and their own RNG and sine, so these values must hold on every platform; a change
 // here means every stored seed now names a different mesh.
 TEST(Registry, FingerprintsArePinned) {
-    const std::map<std::string, uint64_t> expected = {
-        {"slabs", 0xac713b35fe0d1669ull},
-        {"helix", 0x7c16ff74fc26c630ull},
-        {"sticks", 0xe2370d0f20bc36e9ull},
-        {"spheres", 0xd5a5459bf1b71b02ull}};
+    const std::map<std::string, uint64_t> expected = {{"slabs", 0xac713b35fe0d1669ull},
+                                                      {"helix", 0x7c16ff74fc26c630ull},
+                                                      {"sticks", 0xe2370d0f20bc36e9ull},
+                                                      {"spheres", 0xd5a5459bf1b71b02ull}};
     for (const auto& [name, value] : expected) {
         std::map<std::string, std::string> params = small_params(name);
         if (name == "slabs") params["jitter"] = "0.05", params["rx"] = "30";

@@ -1,11 +1,10 @@
 // The `helix` family (paper Fig. 8, Table 1).
-#include <gtest/gtest.h>
-
-#include <cmath>
-
 #include "core/error.h"
 #include "families/helix.h"
 #include "mesh_checks.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::families;
@@ -18,7 +17,7 @@ HelixParams small() {
     return p;
 }
 
-}  // namespace
+} // namespace
 
 TEST(Helix, CountsFollowTheLayout) {
     HelixParams p = small();
@@ -32,7 +31,7 @@ TEST(Helix, CountsFollowTheLayout) {
     EXPECT_EQ(m.num_points(), 2u * 9 * 19);
     test::FaceReport f = test::analyse_faces(m);
     EXPECT_EQ(f.exterior_tris, helix_exterior_triangles(l));
-    EXPECT_EQ(f.exterior_tris, 2 * (4 * 2 * 18 * 2 + 2 * 4 * 2));  // sides + ends, by hand
+    EXPECT_EQ(f.exterior_tris, 2 * (4 * 2 * 18 * 2 + 2 * 4 * 2)); // sides + ends, by hand
     EXPECT_EQ(f.components, 2);
     EXPECT_EQ(f.open_edges, 0);
     EXPECT_EQ(f.same_side_faces, 0);
@@ -40,7 +39,7 @@ TEST(Helix, CountsFollowTheLayout) {
 
 TEST(Helix, ScalarSeparatesTheTubes) {
     Mesh m = make_helix(small());
-    std::size_t half = m.num_points() / 2;  // inner tube's points first
+    std::size_t half = m.num_points() / 2; // inner tube's points first
     for (std::size_t i = 0; i < m.num_points(); ++i) {
         double s = m.point_scalars[i];
         if (i < half) {
@@ -100,10 +99,10 @@ TEST(Helix, SeedChangesOnlyTheScalar) {
 
 TEST(Helix, RejectsTouchingTubes) {
     HelixParams p = small();
-    p.outer_radius = 2.9;  // 2 + 0.5 vs (2.9 - 0.5) cos(pi / 12)
+    p.outer_radius = 2.9; // 2 + 0.5 vs (2.9 - 0.5) cos(pi / 12)
     EXPECT_THROW(helix_layout(p), UsageError);
     p = small();
-    p.pitch = 1.0;  // successive turns of a tube 1.0 thick
+    p.pitch = 1.0; // successive turns of a tube 1.0 thick
     EXPECT_THROW(helix_layout(p), UsageError);
     p = small();
     p.tube_radius = 2;

@@ -1,10 +1,10 @@
 #include "mesh_checks.h"
 
+#include "predicates/predicates.h"
+
 #include <algorithm>
 #include <array>
 #include <numeric>
-
-#include "predicates/predicates.h"
 
 namespace vo::test {
 
@@ -32,7 +32,7 @@ int cell_triangles(const Mesh& m, std::size_t c, int tris[12][3]) {
 }
 
 struct FaceRecord {
-    std::array<int32_t, 4> key;  // sorted ids, -1 padded
+    std::array<int32_t, 4> key; // sorted ids, -1 padded
     int32_t cell;
     int8_t face;
     bool operator<(const FaceRecord& o) const { return key < o.key; }
@@ -65,7 +65,7 @@ bool opposite(const int32_t* a, const int32_t* b, int n) {
     return b[(k + n - 1) % n] == a[1];
 }
 
-}  // namespace
+} // namespace
 
 OrientationCounts count_orientations(const Mesh& m, std::vector<int8_t>* signs) {
     OrientationCounts r;
@@ -202,7 +202,7 @@ bool separates(const Mesh& m, std::size_t a, std::size_t b, Side side) {
     return false;
 }
 
-}  // namespace
+} // namespace
 
 bool strictly_separated(const Mesh& m, std::size_t a, std::size_t b) {
     ExactContext ctx;
@@ -220,11 +220,11 @@ bool strictly_separated(const Mesh& m, std::size_t a, std::size_t b) {
     for (auto [a0, a1] : cell_edges(m.cell_types[a]))
         for (auto [b0, b1] : cell_edges(m.cell_types[b])) {
             Vec3 o = m.points[ia[a0]], e = m.points[ia[a1]];
-            Vec3 d = m.points[ib[b1]] - m.points[ib[b0]];  // exact for dyadic coordinates
+            Vec3 d = m.points[ib[b1]] - m.points[ib[b0]]; // exact for dyadic coordinates
             auto side = [&](const Vec3& q) { return ray_side(e, q, o, d, ctx); };
             if (separates(m, a, b, side)) return true;
         }
     return false;
 }
 
-}  // namespace vo::test
+} // namespace vo::test

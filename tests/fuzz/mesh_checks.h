@@ -2,10 +2,10 @@
 // Exact checks of generated meshes that need no Topology: cell orientation by closed_volume,
 // faces matched by sorted vertex ids, boundary closure by directed edges, components, and a
 // sampled overlap test. Used by the family tests.
+#include "mesh/mesh.h"
+
 #include <cstdint>
 #include <vector>
-
-#include "mesh/mesh.h"
 
 namespace vo::test {
 
@@ -16,14 +16,14 @@ struct OrientationCounts {
 OrientationCounts count_orientations(const Mesh& m, std::vector<int8_t>* signs = nullptr);
 
 struct FaceReport {
-    int64_t faces = 0;             // distinct polygon faces
-    int64_t exterior_faces = 0;    // faces of one cell
-    int64_t exterior_tris = 0;     // their triangles (quads count 2)
-    int64_t interior_faces = 0;    // faces of two cells
-    int64_t overshared_faces = 0;  // faces of more than two cells
-    int64_t same_side_faces = 0;   // shared faces both cells orient the same way (after signs)
-    int64_t open_edges = 0;        // exterior directed edges without their reverse
-    int64_t components = 0;        // of cells connected through shared faces
+    int64_t faces = 0;            // distinct polygon faces
+    int64_t exterior_faces = 0;   // faces of one cell
+    int64_t exterior_tris = 0;    // their triangles (quads count 2)
+    int64_t interior_faces = 0;   // faces of two cells
+    int64_t overshared_faces = 0; // faces of more than two cells
+    int64_t same_side_faces = 0;  // shared faces both cells orient the same way (after signs)
+    int64_t open_edges = 0;       // exterior directed edges without their reverse
+    int64_t components = 0;       // of cells connected through shared faces
 };
 // Faces by sorted vertex ids. `signs` (from count_orientations, +1/-1) orients each cell's faces
 // outward; pass nullptr to take every cell as positive.
@@ -42,4 +42,4 @@ int64_t centroid_overlaps(const Mesh& m);
 // other.
 bool strictly_separated(const Mesh& m, std::size_t a, std::size_t b);
 
-}  // namespace vo::test
+} // namespace vo::test

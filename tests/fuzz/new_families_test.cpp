@@ -159,7 +159,8 @@ TEST(NewFamilies, FingerprintsArePinned) {
         {{"pixelgaps", {{"nx", "3"}, {"ny", "2"}, {"slabs", "3"}}}, 0xe7d1772a5712b44aull},
         {{"cyclic", {{"count", "7"}, {"cell", "hex"}}}, 0x5e4ab40621c7eea5ull},
         {{"stiff", {{"shape", "grid"}, {"n", "3"}}}, 0xab4cfedd68e3d1f9ull},
-        {{"stiff", {{"shape", "sliver"}, {"angle", "1e-4"}}}, 0x53290af0b9948a5dull}, // placement fixed
+        {{"stiff", {{"shape", "sliver"}, {"angle", "1e-4"}}},
+         0x53290af0b9948a5dull}, // placement fixed
         {{"stiff", {{"shape", "coplanar"}, {"count", "2"}}}, 0x460afe3acf7a30b6ull},
         {{"stiff", {{"shape", "tiny"}, {"count", "9"}}}, 0x753fa5e078b47787ull},
     };

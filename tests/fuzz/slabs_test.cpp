@@ -1,9 +1,9 @@
 // The `slabs` family (paper section 5.2).
-#include <gtest/gtest.h>
-
 #include "core/error.h"
 #include "families/slabs.h"
 #include "mesh_checks.h"
+
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::families;
@@ -27,7 +27,7 @@ int64_t hand_count(const SlabsParams& p) {
     return total;
 }
 
-}  // namespace
+} // namespace
 
 TEST(Slabs, CountsOfASmallGrid) {
     for (int gaps : {0, 1, 2, 6}) {
@@ -46,7 +46,7 @@ TEST(Slabs, CountsOfASmallGrid) {
 }
 
 TEST(Slabs, SlabsGetAsEqualLayersAsPossible) {
-    SlabsParams p = small(2);  // 7 layers in 3 slabs: 2, 2, 3
+    SlabsParams p = small(2); // 7 layers in 3 slabs: 2, 2, 3
     EXPECT_EQ(slab_first_layer(p, 0), 0);
     EXPECT_EQ(slab_first_layer(p, 1), 2);
     EXPECT_EQ(slab_first_layer(p, 2), 4);
@@ -59,11 +59,13 @@ TEST(Slabs, GapsAreEmptyAndOfTheRequestedWidth) {
     Mesh m = make_slabs(p);
     // Slab 0 has layers 0..2 (z from -3.875 to -0.875), slab 1 starts 0.75 higher.
     double top0 = -1e300, bottom1 = 1e300;
-    std::size_t half = m.num_cells() / 7 * 3;  // cells of slab 0 come first
+    std::size_t half = m.num_cells() / 7 * 3; // cells of slab 0 come first
     for (std::size_t c = 0; c < m.num_cells(); ++c)
         for (int32_t id : m.cell(c)) {
-            if (c < half) top0 = std::max(top0, m.points[id].z);
-            else bottom1 = std::min(bottom1, m.points[id].z);
+            if (c < half)
+                top0 = std::max(top0, m.points[id].z);
+            else
+                bottom1 = std::min(bottom1, m.points[id].z);
         }
     EXPECT_EQ(bottom1 - top0, 0.75);
     EXPECT_EQ(top0, 3 - 0.5 * (7 + 0.75));
@@ -98,7 +100,7 @@ TEST(Slabs, SeedChangesScalarsAndJitterOnly) {
     SlabsParams a = small(1), b = small(1);
     b.seed = a.seed + 1;
     Mesh ma = make_slabs(a), mb = make_slabs(b);
-    EXPECT_EQ(ma.points, mb.points);  // no jitter: the grid is the same
+    EXPECT_EQ(ma.points, mb.points); // no jitter: the grid is the same
     EXPECT_NE(ma.point_scalars, mb.point_scalars);
     a.jitter = b.jitter = 0.05;
     EXPECT_NE(make_slabs(a).points, make_slabs(b).points);

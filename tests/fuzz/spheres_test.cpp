@@ -1,10 +1,10 @@
 // The `spheres` family (paper Fig. 14).
-#include <gtest/gtest.h>
-
 #include "core/error.h"
 #include "families/spheres.h"
 #include "mesh_checks.h"
 #include "predicates/predicates.h"
+
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::families;
@@ -17,7 +17,7 @@ std::map<CellType, int64_t> by_type(const Mesh& m) {
     return n;
 }
 
-}  // namespace
+} // namespace
 
 TEST(Spheres, PaperCountsByDefault) {
     SpheresParams p;
@@ -60,9 +60,9 @@ TEST(Spheres, QuadFacesAreExactlyPlanarAndConvex) {
                 for (int k = 0; k < 4; ++k) q[k] = m.points[ids[t.face[f][k]]];
                 ASSERT_EQ(orient3d(q[0], q[1], q[2], q[3], ctx), Sign::zero) << c << " " << f;
                 for (int k = 0; k < 4; ++k)
-                    ASSERT_EQ(cross_dot(q[k], q[(k + 1) % 4], q[(k + 2) % 4], q[0], q[1], q[2],
-                                        ctx),
-                              Sign::positive)
+                    ASSERT_EQ(
+                        cross_dot(q[k], q[(k + 1) % 4], q[(k + 2) % 4], q[0], q[1], q[2], ctx),
+                        Sign::positive)
                         << c << " " << f << " corner " << k;
             }
         }

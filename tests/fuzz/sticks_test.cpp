@@ -1,10 +1,10 @@
 // The `sticks` family: the smallest visibility cycle.
-#include <gtest/gtest.h>
-
 #include "core/error.h"
 #include "families/sticks.h"
 #include "mesh_checks.h"
 #include "predicates/predicates.h"
+
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::families;
@@ -25,7 +25,7 @@ std::vector<SticksParams> shapes() {
     return out;
 }
 
-}  // namespace
+} // namespace
 
 TEST(Sticks, OneCellPerStickAllPositive) {
     for (const SticksParams& p : shapes()) {

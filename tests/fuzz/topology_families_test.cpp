@@ -1,7 +1,5 @@
 // Every family through Topology (lib/mesh/topology.h): it must build, validate, and agree with
 // the counts the families derive and the test's own face matching (mesh_checks.h).
-#include <gtest/gtest.h>
-
 #include "families/helix.h"
 #include "families/registry.h"
 #include "families/slabs.h"
@@ -9,6 +7,8 @@
 #include "families/sticks.h"
 #include "mesh/topology.h"
 #include "mesh_checks.h"
+
+#include <gtest/gtest.h>
 
 using namespace vo;
 using namespace vo::families;
@@ -35,7 +35,7 @@ TopologyReport check_topology(const Mesh& m) {
     return r;
 }
 
-}  // namespace
+} // namespace
 
 TEST(TopologyOfFamilies, SlabsMatchTheDerivedCounts) {
     for (int gaps : {0, 1, 4}) {
@@ -45,7 +45,7 @@ TEST(TopologyOfFamilies, SlabsMatchTheDerivedCounts) {
         EXPECT_EQ(r.exterior_tris, slabs_exterior_triangles(p));
         EXPECT_EQ(r.components, gaps + 1);
         EXPECT_EQ(r.reoriented, 0);
-        EXPECT_EQ(r.convex, gaps == 0);  // one box is convex
+        EXPECT_EQ(r.convex, gaps == 0); // one box is convex
     }
 }
 

@@ -1,13 +1,11 @@
-#include <gtest/gtest.h>
-
-#include <map>
-#include <set>
-
 #include "core/error.h"
 #include "mesh/io/mesh_io.h"
 #include "mesh/topology.h"
 
 #include <filesystem>
+#include <gtest/gtest.h>
+#include <map>
+#include <set>
 
 using namespace vo;
 
@@ -28,7 +26,8 @@ int64_t count_exterior_faces(const Mesh& m, const Topology& t) {
         const CellFaceTable& tab = face_table(m.cell_types[c]);
         for (int f = 0; f < tab.face_count; ++f) {
             std::set<int32_t> ids;
-            for (int k = 0; k < tab.face_size[f]; ++k) ids.insert(m.cell(c)[static_cast<std::size_t>(tab.face[f][k])]);
+            for (int k = 0; k < tab.face_size[f]; ++k)
+                ids.insert(m.cell(c)[static_cast<std::size_t>(tab.face[f][k])]);
             if (ids.size() >= 3) ++uses[std::vector<int32_t>(ids.begin(), ids.end())];
         }
     }
@@ -40,7 +39,7 @@ int64_t count_exterior_faces(const Mesh& m, const Topology& t) {
 const std::vector<Vec3> kCube = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
                                  {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
 
-}  // namespace
+} // namespace
 
 TEST(Topology, SingleTetIsConvex) {
     Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
@@ -58,7 +57,7 @@ TEST(Topology, InvertedTetIsReoriented) {
     Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
     m.add_cell(CellType::tetra, {0, 2, 1, 3});
     Topology t(m);
-    t.validate();  // triangles come out outward anyway
+    t.validate(); // triangles come out outward anyway
     EXPECT_EQ(t.status(0), CellStatus::reoriented);
     EXPECT_EQ(t.report().reoriented, 1);
     EXPECT_EQ(t.report().first_reoriented, std::vector<int64_t>{0});
@@ -89,21 +88,21 @@ TEST(Topology, TwoTetsSharingAFace) {
 TEST(Topology, DegenerateCellsKeepNoFaces) {
     Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}});
     m.add_cell(CellType::tetra, {0, 1, 2, 3});
-    m.add_cell(CellType::tetra, {1, 1, 2, 3});  // repeated vertex, as spx's cell 1
-    m.add_cell(CellType::tetra, {0, 1, 2, 4});  // flat: all in z = 0
+    m.add_cell(CellType::tetra, {1, 1, 2, 3}); // repeated vertex, as spx's cell 1
+    m.add_cell(CellType::tetra, {0, 1, 2, 4}); // flat: all in z = 0
     Topology t(m);
     t.validate();
     EXPECT_EQ(t.status(1), CellStatus::degenerate);
     EXPECT_EQ(t.status(2), CellStatus::degenerate);
     EXPECT_EQ(t.report().degenerate, 2);
     EXPECT_EQ(t.component(1), -1);
-    EXPECT_EQ(t.report().exterior_faces, 4);  // the flat cell does not hide face (0 1 2)
+    EXPECT_EQ(t.report().exterior_faces, 4); // the flat cell does not hide face (0 1 2)
     EXPECT_TRUE(t.convex());
 }
 
 TEST(Topology, DisjointTetsAreTwoComponents) {
-    Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
-                      {5, 0, 0}, {6, 0, 0}, {5, 1, 0}, {5, 0, 1}});
+    Mesh m = mesh_of(
+        {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {5, 0, 0}, {6, 0, 0}, {5, 1, 0}, {5, 0, 1}});
     m.add_cell(CellType::tetra, {0, 1, 2, 3});
     m.add_cell(CellType::tetra, {4, 5, 6, 7});
     Topology t(m);
@@ -117,8 +116,8 @@ TEST(Topology, CubeOfFiveTetsAndOneHex) {
     // Five tets of a cube, the first listed in VTK's positive order; two are written inverted.
     Mesh five = mesh_of(kCube);
     five.add_cell(CellType::tetra, {0, 1, 3, 4});
-    five.add_cell(CellType::tetra, {1, 2, 6, 3});  // inverted
-    five.add_cell(CellType::tetra, {1, 4, 6, 5});  // inverted
+    five.add_cell(CellType::tetra, {1, 2, 6, 3}); // inverted
+    five.add_cell(CellType::tetra, {1, 4, 6, 5}); // inverted
     five.add_cell(CellType::tetra, {3, 4, 6, 7});
     five.add_cell(CellType::tetra, {1, 3, 4, 6});
     Topology t5(five);
@@ -126,7 +125,7 @@ TEST(Topology, CubeOfFiveTetsAndOneHex) {
     EXPECT_TRUE(t5.convex());
     EXPECT_EQ(t5.report().exterior_faces, 12);
     EXPECT_EQ(t5.report().interior_faces, 4);
-    EXPECT_EQ(t5.report().reoriented, 2);  // the two cells inverted above
+    EXPECT_EQ(t5.report().reoriented, 2); // the two cells inverted above
 
     Mesh hex = mesh_of(kCube);
     hex.add_cell(CellType::hexahedron, {0, 1, 2, 3, 4, 5, 6, 7});
@@ -147,8 +146,9 @@ TEST(Topology, HexGridLShapeIsNonConvex) {
     auto id = [](int x, int y, int z) { return int32_t(x + 3 * y + 9 * z); };
     Mesh m = mesh_of(pts);
     auto add = [&](int x, int y) {
-        m.add_cell(CellType::hexahedron, {id(x, y, 0), id(x + 1, y, 0), id(x + 1, y + 1, 0), id(x, y + 1, 0),
-                                          id(x, y, 1), id(x + 1, y, 1), id(x + 1, y + 1, 1), id(x, y + 1, 1)});
+        m.add_cell(CellType::hexahedron,
+                   {id(x, y, 0), id(x + 1, y, 0), id(x + 1, y + 1, 0), id(x, y + 1, 0), id(x, y, 1),
+                    id(x + 1, y, 1), id(x + 1, y + 1, 1), id(x, y + 1, 1)});
     };
     add(0, 0), add(1, 0), add(0, 1);
     Topology t(m);
@@ -157,7 +157,7 @@ TEST(Topology, HexGridLShapeIsNonConvex) {
     EXPECT_EQ(t.report().exterior_faces, count_exterior_faces(m, t));
     EXPECT_EQ(t.report().exterior_faces, 14);
     EXPECT_FALSE(t.convex());
-    add(1, 1);  // completing the square makes it convex
+    add(1, 1); // completing the square makes it convex
     Topology t4(m);
     t4.validate();
     EXPECT_TRUE(t4.convex());
@@ -166,8 +166,8 @@ TEST(Topology, HexGridLShapeIsNonConvex) {
 TEST(Topology, ZooCellsShareTriangleAndQuadFaces) {
     // A hex with a pyramid on top (sharing the quad) and a tet on a pyramid side.
     std::vector<Vec3> pts = kCube;
-    pts.push_back({0.5, 0.5, 1.8});   // 8: pyramid apex
-    pts.push_back({1.5, 0.5, 1.9});   // 9: tet apex beyond face (5 6 8)
+    pts.push_back({0.5, 0.5, 1.8}); // 8: pyramid apex
+    pts.push_back({1.5, 0.5, 1.9}); // 9: tet apex beyond face (5 6 8)
     Mesh m = mesh_of(pts);
     m.add_cell(CellType::hexahedron, {0, 1, 2, 3, 4, 5, 6, 7});
     m.add_cell(CellType::pyramid, {4, 5, 6, 7, 8});
@@ -175,7 +175,7 @@ TEST(Topology, ZooCellsShareTriangleAndQuadFaces) {
     Topology t(m);
     t.validate();
     EXPECT_EQ(t.report().interior_faces, 2);
-    EXPECT_EQ(t.report().interior_tris, 3);  // quad face split in two + one triangle
+    EXPECT_EQ(t.report().interior_tris, 3); // quad face split in two + one triangle
     EXPECT_EQ(t.report().exterior_faces, count_exterior_faces(m, t));
     EXPECT_EQ(t.num_components(), 1);
 }
@@ -187,7 +187,7 @@ TEST(Topology, WedgeOrientationFollowsVtk) {
     t.validate();
     EXPECT_EQ(t.status(0), CellStatus::ok);
     EXPECT_TRUE(t.convex());
-    m.connectivity = {0, 2, 1, 3, 5, 4};  // mirrored
+    m.connectivity = {0, 2, 1, 3, 5, 4}; // mirrored
     Topology t2(m);
     t2.validate();
     EXPECT_EQ(t2.status(0), CellStatus::reoriented);
@@ -203,27 +203,27 @@ TEST(Topology, InvalidInputIsRejected) {
             EXPECT_EQ(e.code(), ExitCode::invalid_input);
         }
     };
-    {  // three cells on one face
+    { // three cells on one face
         Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, -1}, {0.1, 0.1, 2}});
         m.add_cell(CellType::tetra, {0, 1, 2, 3});
         m.add_cell(CellType::tetra, {0, 1, 2, 4});
         m.add_cell(CellType::tetra, {0, 1, 2, 5});
         expect_error(m, "shared by 3 cells");
     }
-    {  // two cells on the same side of their shared face: overlap
+    { // two cells on the same side of their shared face: overlap
         Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.1, 0.1, 2}});
         m.add_cell(CellType::tetra, {0, 1, 2, 3});
         m.add_cell(CellType::tetra, {0, 1, 2, 4});
         expect_error(m, "same side");
     }
-    {  // point id out of range
+    { // point id out of range
         Mesh m = mesh_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
         m.add_cell(CellType::tetra, {0, 1, 2, 7});
         expect_error(m, "refers to point 7");
     }
-    {  // a bow-tie quad face
+    { // a bow-tie quad face
         std::vector<Vec3> pts = kCube;
-        std::swap(pts[4], pts[5]);  // top face 4 5 6 7 becomes a bow tie
+        std::swap(pts[4], pts[5]); // top face 4 5 6 7 becomes a bow tie
         Mesh m = mesh_of(pts);
         m.add_cell(CellType::hexahedron, {0, 1, 2, 3, 4, 5, 6, 7});
         expect_error(m, "not convex");
@@ -237,11 +237,12 @@ TEST(Topology, WarpedHexesAreCountedNonConvex) {
         for (int y = 0; y < 2; ++y)
             for (int x = 0; x < 3; ++x) pts.push_back({double(x), double(y), double(z)});
     auto id = [](int x, int y, int z) { return int32_t(x + 3 * y + 6 * z); };
-    pts[static_cast<std::size_t>(id(1, 1, 1))].x += 0.2;  // warp the shared face x = 1
+    pts[static_cast<std::size_t>(id(1, 1, 1))].x += 0.2; // warp the shared face x = 1
     Mesh m = mesh_of(pts);
     for (int x = 0; x < 2; ++x)
-        m.add_cell(CellType::hexahedron, {id(x, 0, 0), id(x + 1, 0, 0), id(x + 1, 1, 0), id(x, 1, 0),
-                                          id(x, 0, 1), id(x + 1, 0, 1), id(x + 1, 1, 1), id(x, 1, 1)});
+        m.add_cell(CellType::hexahedron,
+                   {id(x, 0, 0), id(x + 1, 0, 0), id(x + 1, 1, 0), id(x, 1, 0), id(x, 0, 1),
+                    id(x + 1, 0, 1), id(x + 1, 1, 1), id(x, 1, 1)});
     Topology t(m);
     t.validate();
     EXPECT_EQ(t.report().interior_faces, 1);

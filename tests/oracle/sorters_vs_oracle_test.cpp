@@ -3,11 +3,6 @@
 // violations against the oracle and render the oracle's image (bit for bit: convex cells), or
 // the view is cyclic and reported with verified cycles; a centroid sort has violations on the
 // helix and the slabs that verification reports.
-#include <gtest/gtest.h>
-
-#include <filesystem>
-#include <random>
-
 #include "families/helix.h"
 #include "families/slabs.h"
 #include "families/spheres.h"
@@ -15,6 +10,10 @@
 #include "mesh/io/mesh_io.h"
 #include "oracle/verification.h"
 #include "sort/sxmpvo.h"
+
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <random>
 
 using namespace vo;
 
@@ -56,7 +55,7 @@ View random_view(const Bounds3& b, std::mt19937_64& rng, int trial) {
     Vec3 dir = normalize(Vec3{U(rng), U(rng), U(rng)});
     Projection proj = trial % 3 == 1 ? Projection::orthographic : Projection::perspective;
     View v = framed_view(b, dir, 40, 32, proj);
-    if (trial % 3 == 2) {  // eye inside the bounding box (perhaps inside a cell, or in a gap)
+    if (trial % 3 == 2) { // eye inside the bounding box (perhaps inside a cell, or in a gap)
         v.eye = b.lo + Vec3{P(rng) * b.extent().x, P(rng) * b.extent().y, P(rng) * b.extent().z};
         v.target = v.eye + dir;
         v.fovy_deg = 70;
@@ -64,7 +63,7 @@ View random_view(const Bounds3& b, std::mt19937_64& rng, int trial) {
     return v;
 }
 
-}  // namespace
+} // namespace
 
 TEST(SortersVsOracle, SxmpvoIsImageSpaceCorrectOnEveryFamilyAndSpx) {
     std::mt19937_64 rng(20261214);
@@ -85,7 +84,8 @@ TEST(SortersVsOracle, SxmpvoIsImageSpaceCorrectOnEveryFamilyAndSpx) {
             }
             VerifyResult v = verify_order(oracle, renderer, cam, r.order, tf, {});
             EXPECT_EQ(v.order.violating_pixels, 0) << sc.name << " trial " << trial;
-            EXPECT_EQ(v.image.differing, 0) << sc.name << " trial " << trial << " max " << v.image.max_abs;
+            EXPECT_EQ(v.image.differing, 0)
+                << sc.name << " trial " << trial << " max " << v.image.max_abs;
             covered += v.order.covered_pixels;
         }
         EXPECT_GT(covered, 400) << sc.name;
@@ -108,7 +108,8 @@ TEST(SortersVsOracle, CentroidViolationsAreReported) {
             Camera cam(framed_view(sc.mesh.bounds(), dir, 48, 40, Projection::perspective));
             VerifyOptions opt;
             opt.images = false;
-            VerifyResult v = verify_order(oracle, renderer, cam, centroid->sort(cam, {}).order, tf_for(sc.mesh), opt);
+            VerifyResult v = verify_order(oracle, renderer, cam, centroid->sort(cam, {}).order,
+                                          tf_for(sc.mesh), opt);
             violations += v.order.violating_pixels;
             if (v.order.violating_pixels > 0) {
                 EXPECT_FALSE(v.order.first.empty());

@@ -1,9 +1,8 @@
-#include <gtest/gtest.h>
-
-#include <random>
-
 #include "predicates/predicates.h"
 #include "reference.h"
+
+#include <gtest/gtest.h>
+#include <random>
 
 using namespace vo;
 using vo::test::ref_orient2d;
@@ -20,7 +19,7 @@ double naive_orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d
     return dot(cross(b - a, c - a), d - a);
 }
 
-}  // namespace
+} // namespace
 
 // Kettner et al.'s classroom example: points near the line y = x, a grid of ulp perturbations.
 // Plain doubles get many signs wrong; the filtered predicate matches the GMP reference always.
@@ -35,8 +34,8 @@ TEST(Orient2d, UlpGridNearALine) {
             ASSERT_EQ(orient2d(p, q, r, ctx), ref) << i << " " << j;
             if (sign_of(naive_orient2d(p, q, r)) != ref) ++naive_wrong;
         }
-    EXPECT_GT(naive_wrong, 100);           // floats really fail here
-    EXPECT_GT(ctx.stats[PredicateKind::orient2d], 0u);  // and the fallback really ran
+    EXPECT_GT(naive_wrong, 100);                       // floats really fail here
+    EXPECT_GT(ctx.stats[PredicateKind::orient2d], 0u); // and the fallback really ran
 }
 
 // Points exactly coplanar (d = a + m (b - a) + n (c - a) in exact lattice arithmetic), far from
@@ -49,9 +48,7 @@ TEST(Orient3d, ExactlyCoplanarLatticePoints) {
     int naive_wrong = 0, n = 2000;
     for (int k = 0; k < n; ++k) {
         Vec3 off{1e6, -2e6, 3e6};
-        auto lat = [&] {
-            return Vec3{double(big(rng)), double(big(rng)), double(big(rng))};
-        };
+        auto lat = [&] { return Vec3{double(big(rng)), double(big(rng)), double(big(rng))}; };
         Vec3 u = lat(), v = lat();
         Vec3 a = off + Vec3{double(small(rng)), double(small(rng)), double(small(rng))};
         Vec3 b = a + u, c = a + v;
@@ -59,11 +56,11 @@ TEST(Orient3d, ExactlyCoplanarLatticePoints) {
         Vec3 d = a + (double(m) * u + double(l) * v);
         // All values are integers below 2^53: the constructions above are exact.
         ASSERT_EQ(ref_orient3d(a, b, c, d), Sign::zero);
-        Vec3 e = d + Vec3{0, 0, double(small(rng))};  // a small lift: tiny non-zero det
+        Vec3 e = d + Vec3{0, 0, double(small(rng))}; // a small lift: tiny non-zero det
         for (const Vec3& x : {d, e}) {
             Sign ref = ref_orient3d(a, b, c, x);
             ASSERT_EQ(orient3d(a, b, c, x, ctx), ref);
-            ASSERT_EQ(orient3d(b, c, a, x, ctx), ref);  // cyclic invariance
+            ASSERT_EQ(orient3d(b, c, a, x, ctx), ref); // cyclic invariance
             ASSERT_EQ(orient3d(b, a, c, x, ctx), -ref);
             if (sign_of(naive_orient3d(b, c, a, x)) != ref) ++naive_wrong;
         }
@@ -141,7 +138,7 @@ TEST(Predicates, ClosedVolumeOfUnitTetAndCube) {
 TEST(Predicates, CrossDotSeesFoldedQuads) {
     ExactContext ctx;
     Vec3 a{0, 0, 0}, b{1, 0, 0}, c{1, 1, 0}, d{0, 1, 0};
-    EXPECT_EQ(cross_dot(a, b, c, a, c, d, ctx), Sign::positive);   // convex quad
-    Vec3 bow{1, 1, 0}, tie{1, 0, 0};                                 // bow tie: a, bow, tie, d
+    EXPECT_EQ(cross_dot(a, b, c, a, c, d, ctx), Sign::positive); // convex quad
+    Vec3 bow{1, 1, 0}, tie{1, 0, 0};                             // bow tie: a, bow, tie, d
     EXPECT_EQ(cross_dot(a, bow, tie, a, tie, d, ctx), Sign::negative);
 }

@@ -1,9 +1,8 @@
-#include <gtest/gtest.h>
-
-#include <random>
-
 #include "common/test_meshes.h"
 #include "raster/face_planes.h"
+
+#include <gtest/gtest.h>
+#include <random>
 
 using namespace vo;
 
@@ -23,25 +22,31 @@ TEST(FacePlanes, FacingEqualsExactOrientation) {
             int64_t fallbacks = 0;
             for (int trial = 0; trial < 30; ++trial) {
                 // An eye near (or exactly on, for lattice-aligned planes) a random face plane.
-                const InteriorTri& t = topo.interior_tris()[static_cast<std::size_t>(rng() % topo.interior_tris().size())];
-                const Vec3 &a = pts[static_cast<std::size_t>(t.v[0])], &b = pts[static_cast<std::size_t>(t.v[1])],
+                const InteriorTri& t = topo.interior_tris()[static_cast<std::size_t>(
+                    rng() % topo.interior_tris().size())];
+                const Vec3 &a = pts[static_cast<std::size_t>(t.v[0])],
+                           &b = pts[static_cast<std::size_t>(t.v[1])],
                            &c = pts[static_cast<std::size_t>(t.v[2])];
                 double u = U(rng), w = U(rng);
-                Vec3 eye = a + u * (b - a) + w * (c - a);                // rounded: within ulps of the plane
+                Vec3 eye = a + u * (b - a) + w * (c - a); // rounded: within ulps of the plane
                 if (trial % 3 == 0) eye += 1e-3 * scale * Vec3{U(rng), U(rng), U(rng)};
                 View v;
-                v.width = v.height = 8, v.eye = eye, v.target = eye + Vec3{U(rng), U(rng), 1.0}, v.up = {0, 1, 0};
+                v.width = v.height = 8, v.eye = eye, v.target = eye + Vec3{U(rng), U(rng), 1.0},
+                v.up = {0, 1, 0};
                 if (trial % 4 == 1) v.projection = Projection::orthographic, v.ortho_height = 1;
-                if (trial % 4 == 1) v.target = eye + (b - a);  // view direction in the face plane
+                if (trial % 4 == 1) v.target = eye + (b - a); // view direction in the face plane
                 Camera cam(v);
                 FacingTest facing(cam, planes.reference());
                 ExactContext ctx;
                 for (std::size_t k = 0; k < topo.interior_tris().size(); ++k) {
                     const InteriorTri& s = topo.interior_tris()[k];
-                    const Vec3 &p0 = pts[static_cast<std::size_t>(s.v[0])], &p1 = pts[static_cast<std::size_t>(s.v[1])],
+                    const Vec3 &p0 = pts[static_cast<std::size_t>(s.v[0])],
+                               &p1 = pts[static_cast<std::size_t>(s.v[1])],
                                &p2 = pts[static_cast<std::size_t>(s.v[2])];
-                    Sign want = cam.perspective() ? exact::orient3d(p0, p1, p2, eye) : -exact::orient_dir(p0, p1, p2, cam.forward());
-                    ASSERT_EQ(facing(planes.interior()[k], p0, p1, p2, ctx), want) << scale << " " << offset << " " << k;
+                    Sign want = cam.perspective() ? exact::orient3d(p0, p1, p2, eye)
+                                                  : -exact::orient_dir(p0, p1, p2, cam.forward());
+                    ASSERT_EQ(facing(planes.interior()[k], p0, p1, p2, ctx), want)
+                        << scale << " " << offset << " " << k;
                 }
                 fallbacks += static_cast<int64_t>(ctx.stats[PredicateKind::arrow]);
             }

@@ -1,24 +1,25 @@
-#include <gtest/gtest.h>
-
-#include <algorithm>
-
 #include "common/brute_force.h"
 #include "common/test_meshes.h"
 #include "raster/ray_hit.h"
 #include "render/renderer.h"
 #include "sort/sxmpvo.h"
 
+#include <algorithm>
+#include <gtest/gtest.h>
+
 using namespace vo;
 
 namespace {
 
 TransferFunction test_tf() {
-    return TransferFunction({{0.0, 0.1, 0.3, 0.9, 0.4}, {0.5, 0.9, 0.8, 0.2, 2.0}, {1.0, 0.9, 0.1, 0.3, 0.8}});
+    return TransferFunction(
+        {{0.0, 0.1, 0.3, 0.9, 0.4}, {0.5, 0.9, 0.8, 0.2, 2.0}, {1.0, 0.9, 0.1, 0.3, 0.8}});
 }
 
 void add_scalar(Mesh& m) {
     m.point_scalars.clear();
-    for (const Vec3& p : m.points) m.point_scalars.push_back(0.5 + 0.4 * std::sin(1.3 * p.x + 0.7 * p.y - 0.9 * p.z));
+    for (const Vec3& p : m.points)
+        m.point_scalars.push_back(0.5 + 0.4 * std::sin(1.3 * p.x + 0.7 * p.y - 0.9 * p.z));
 }
 
 // Reference image: per pixel, the cells met (double clipping, convex cells), sorted by depth,
@@ -37,16 +38,19 @@ Image reference(const Topology& topo, const Camera& cam, const TransferFunction&
     for (int j = 0; j < cam.height(); ++j)
         for (int i = 0; i < cam.width(); ++i) {
             Ray r = cam.pixel_ray(i, j);
-            struct Seg { double t0, t1, s0, s1; };
+            struct Seg {
+                double t0, t1, s0, s1;
+            };
             std::vector<Seg> segs;
             for (std::size_t c = 0; c < topo.num_cells(); ++c) {
                 double t0, t1;
                 bool sure;
                 int in, out;
-                if (!test::clip_cell(topo, c, r, cam.perspective(), tris, t0, t1, sure, &in, &out)) continue;
+                if (!test::clip_cell(topo, c, r, cam.perspective(), tris, t0, t1, sure, &in, &out))
+                    continue;
                 if (out < 0) continue;
                 RayHit b = hit(r, tris[static_cast<std::size_t>(out)]);
-                if (in < 0) {  // the eye's cell: the whole line's entry lies behind the eye
+                if (in < 0) { // the eye's cell: the whole line's entry lies behind the eye
                     double u0, u1;
                     test::clip_cell(topo, c, r, false, tris, u0, u1, sure, &in, &out);
                     RayHit a = hit(r, tris[static_cast<std::size_t>(in)]);
@@ -56,24 +60,30 @@ Image reference(const Topology& topo, const Camera& cam, const TransferFunction&
                 RayHit a = hit(r, tris[static_cast<std::size_t>(in)]);
                 segs.push_back({a.t, b.t, a.s, b.s});
             }
-            std::sort(segs.begin(), segs.end(), [](const Seg& x, const Seg& y) { return x.t0 > y.t0; });
+            std::sort(segs.begin(), segs.end(),
+                      [](const Seg& x, const Seg& y) { return x.t0 > y.t0; });
             SegmentRGBA acc;
-            for (const Seg& s : segs) acc = over(integrate_segment(tf, s.s0, s.s1, (s.t1 - s.t0) * length(r.dir)), acc);
+            for (const Seg& s : segs)
+                acc = over(integrate_segment(tf, s.s0, s.s1, (s.t1 - s.t0) * length(r.dir)), acc);
             float* px = img.at(i, j);
             px[0] = float(acc.r), px[1] = float(acc.g), px[2] = float(acc.b), px[3] = float(acc.a);
         }
     return img;
 }
 
-View view_of(const Mesh& m, Vec3 dir, Projection p, int n = 40) { return framed_view(m.bounds(), dir, n, n, p); }
+View view_of(const Mesh& m, Vec3 dir, Projection p, int n = 40) {
+    return framed_view(m.bounds(), dir, n, n, p);
+}
 
-}  // namespace
+} // namespace
 
 // In SXMPVO order the rendered image equals the per-pixel reference up to float rounding,
 // for perspective and orthographic views of a convex grid and of disjoint slabs.
 TEST(Renderer, MatchesPerPixelReferenceInACorrectOrder) {
-    Mesh grid = test::tet_grid(3, 3, 2, 1.0), slabs = test::tet_grid(3, 3, 4, 1.0, {0, 0, 0}, nullptr,
-                                                                       [](int, int, int k) { return Vec3{0, 0, 0.4 * (k / 2)}; });
+    Mesh grid = test::tet_grid(3, 3, 2, 1.0),
+         slabs = test::tet_grid(3, 3, 4, 1.0, {0, 0, 0}, nullptr, [](int, int, int k) {
+             return Vec3{0, 0, 0.4 * (k / 2)};
+         });
     TransferFunction tf = test_tf();
     for (Mesh* m : {&grid, &slabs}) {
         add_scalar(*m);
@@ -97,14 +107,17 @@ TEST(Renderer, MatchesPerPixelReferenceInACorrectOrder) {
 }
 
 TEST(Renderer, WrongOrderChangesTheImage) {
-    Mesh m = test::tet_grid(3, 3, 4, 1.0, {0, 0, 0}, nullptr, [](int, int, int k) { return Vec3{0, 0, 0.4 * (k / 2)}; });
+    Mesh m = test::tet_grid(3, 3, 4, 1.0, {0, 0, 0}, nullptr, [](int, int, int k) {
+        return Vec3{0, 0, 0.4 * (k / 2)};
+    });
     add_scalar(m);
     Topology topo(m);
     Camera cam(view_of(m, {0.3, 0.4, -0.85}, Projection::perspective));
     SortResult good = SxmpvoSorter(topo).sort(cam, {});
     std::vector<int32_t> reversed(good.order.rbegin(), good.order.rend());
     Renderer r(topo);
-    ImageError e = compare_images(r.render(cam, test_tf(), &good.order, {}), r.render(cam, test_tf(), &reversed, {}));
+    ImageError e = compare_images(r.render(cam, test_tf(), &good.order, {}),
+                                  r.render(cam, test_tf(), &reversed, {}));
     EXPECT_GT(e.max_abs, 1e-3);
 }
 
@@ -119,12 +132,14 @@ TEST(Renderer, EyeInsideACellStartsAtTheEye) {
     RenderStats st;
     Image img = Renderer(topo).render(cam, test_tf(), &order.order, {}, &st);
     img.validate();
-    EXPECT_EQ(st.eye_segments, 32 * 32 - 0);  // every pixel's ray starts inside the eye's cell
+    EXPECT_EQ(st.eye_segments, 32 * 32 - 0); // every pixel's ray starts inside the eye's cell
     EXPECT_LT(compare_images(img, reference(topo, cam, test_tf())).max_abs, 1e-6);
 }
 
 TEST(Renderer, XrayAndMipNeedNoOrder) {
-    Mesh m = test::tet_grid(3, 3, 4, 1.0, {0, 0, 0}, nullptr, [](int, int, int k) { return Vec3{0, 0, 0.4 * (k / 2)}; });
+    Mesh m = test::tet_grid(3, 3, 4, 1.0, {0, 0, 0}, nullptr, [](int, int, int k) {
+        return Vec3{0, 0, 0.4 * (k / 2)};
+    });
     add_scalar(m);
     Topology topo(m);
     Camera cam(view_of(m, {0.3, 0.4, -0.85}, Projection::perspective));
@@ -135,7 +150,8 @@ TEST(Renderer, XrayAndMipNeedNoOrder) {
     for (RenderMode mode : {RenderMode::xray, RenderMode::mip}) {
         RenderOptions opt;
         opt.mode = mode;
-        Image none = r.render(cam, test_tf(), nullptr, opt), rev = r.render(cam, test_tf(), &b, opt);
+        Image none = r.render(cam, test_tf(), nullptr, opt),
+              rev = r.render(cam, test_tf(), &b, opt);
         none.validate();
         EXPECT_LT(compare_images(none, rev).max_abs, 1e-6) << to_string(mode);
         float alpha_sum = 0;
@@ -153,7 +169,8 @@ TEST(Renderer, TwoThreadsGiveTheSameImage) {
     Renderer r(topo);
     RenderOptions two;
     two.threads = 2;
-    ImageError e = compare_images(r.render(cam, test_tf(), &order.order, {}), r.render(cam, test_tf(), &order.order, two));
+    ImageError e = compare_images(r.render(cam, test_tf(), &order.order, {}),
+                                  r.render(cam, test_tf(), &order.order, two));
     EXPECT_EQ(e.differing, 0);
 }
 

@@ -1,10 +1,9 @@
-#include <gtest/gtest.h>
-
-#include <filesystem>
-
 #include "common/brute_force.h"
 #include "mesh/io/mesh_io.h"
 #include "sort/sxmpvo.h"
+
+#include <filesystem>
+#include <gtest/gtest.h>
 
 using namespace vo;
 
@@ -24,8 +23,9 @@ TEST(Spx, SortsCorrectlyFromManyViews) {
     auto dirs = sphere_directions(6);
     int64_t pairs = 0;
     for (std::size_t k = 0; k < dirs.size(); ++k) {
-        View v = framed_view(b, dirs[k], 40, 40, k % 2 ? Projection::orthographic : Projection::perspective);
-        if (k == 4) v.eye = b.center() + 0.05 * b.extent(), v.target = v.eye + dirs[k];  // inside
+        View v = framed_view(b, dirs[k], 40, 40,
+                             k % 2 ? Projection::orthographic : Projection::perspective);
+        if (k == 4) v.eye = b.center() + 0.05 * b.extent(), v.target = v.eye + dirs[k]; // inside
         Camera cam(v);
         SortResult r = sorter.sort(cam, {});
         validate_order(r.order, topo.num_cells());

@@ -1,10 +1,9 @@
-#include <gtest/gtest.h>
-
-#include <random>
-
 #include "common/brute_force.h"
 #include "common/test_meshes.h"
 #include "sort/sxmpvo.h"
+
+#include <gtest/gtest.h>
+#include <random>
 
 using namespace vo;
 using vo::test::brute_force_check;
@@ -38,14 +37,14 @@ Sorted sort_and_check(const Topology& topo, const View& v, SortOptions opt = {})
     return s;
 }
 
-}  // namespace
+} // namespace
 
 TEST(Sxmpvo, TwoTetsSeenFromBothSides) {
     Mesh m = test::two_tets();
     Topology topo(m);
     ASSERT_TRUE(topo.convex());
     auto above = sort_and_check(topo, look({0.3, 0.3, 6}, {0.3, 0.3, 0}, 32, 32, {0, 1, 0}));
-    EXPECT_EQ(above.res.order, (std::vector<int32_t>{1, 0}));  // the upper tet is nearer: last
+    EXPECT_EQ(above.res.order, (std::vector<int32_t>{1, 0})); // the upper tet is nearer: last
     auto below = sort_and_check(topo, look({0.3, 0.3, -6}, {0.3, 0.3, 0}, 32, 32, {0, 1, 0}));
     EXPECT_EQ(below.res.order, (std::vector<int32_t>{0, 1}));
     EXPECT_EQ(above.check.violations, 0);
@@ -70,7 +69,7 @@ TEST(Sxmpvo, ConvexMeshSkipsTheAbuffer) {
     EXPECT_EQ(skip.res.stats.wh, 0);
     EXPECT_EQ(skip.res.stats.a, 0);
     EXPECT_GT(full.res.stats.a, 0);
-    EXPECT_EQ(full.res.stats.pn_relations, 0);  // a convex mesh has no ray-gaps
+    EXPECT_EQ(full.res.stats.pn_relations, 0); // a convex mesh has no ray-gaps
     EXPECT_LT(skip.res.stats.peak_bytes, full.res.stats.peak_bytes);
     EXPECT_EQ(skip.check.violations, 0);
 }
@@ -82,7 +81,7 @@ TEST(Sxmpvo, StackOfDisjointTetsUsesPnRelationsOnly) {
     EXPECT_EQ(top.res.order, (std::vector<int32_t>{0, 1, 2, 3, 4}));
     EXPECT_EQ(top.res.stats.arrows, 0);
     EXPECT_EQ(top.res.stats.pn_relations, 4);
-    EXPECT_GT(top.res.stats.pn_pairs, top.res.stats.pn_relations);  // duplicates removed
+    EXPECT_GT(top.res.stats.pn_pairs, top.res.stats.pn_relations); // duplicates removed
     EXPECT_EQ(top.res.stats.pix.anomalies, 0);
     EXPECT_EQ(top.check.violations, 0);
     auto bottom = sort_and_check(topo, look({0.3, 0.3, -12}, {0.3, 0.3, 8}, 32, 32, {0, 1, 0}));
@@ -113,13 +112,14 @@ TEST(Sxmpvo, ThreeSticksCycleIsReportedWithEvidence) {
 
 TEST(Sxmpvo, EyeInsideACellOnAFacePlaneAndOnAnEdge) {
     // A non-convex grid: a block with a notch carved out.
-    Mesh m = test::tet_grid(4, 4, 3, 1.0, {0, 0, 0}, [](int i, int j, int k) { return !(i >= 2 && j >= 2 && k >= 1); });
+    Mesh m = test::tet_grid(4, 4, 3, 1.0, {0, 0, 0},
+                            [](int i, int j, int k) { return !(i >= 2 && j >= 2 && k >= 1); });
     Topology topo(m);
     ASSERT_FALSE(topo.convex());
-    for (Vec3 eye : {Vec3{0.6, 0.3, 0.2},      // inside a cell
-                     Vec3{0.7, 0.45, 2.0},     // on the face plane z = 2
-                     Vec3{1.0, 1.0, 0.5},      // on an edge of the grid (x = 1, y = 1)
-                     Vec3{3.0, 3.0, 2.0}}) {   // in the notch, on a vertex
+    for (Vec3 eye : {Vec3{0.6, 0.3, 0.2},    // inside a cell
+                     Vec3{0.7, 0.45, 2.0},   // on the face plane z = 2
+                     Vec3{1.0, 1.0, 0.5},    // on an edge of the grid (x = 1, y = 1)
+                     Vec3{3.0, 3.0, 2.0}}) { // in the notch, on a vertex
         for (Vec3 target : {Vec3{3.5, 2.5, 0.5}, Vec3{0.5, 3.5, 2.5}, Vec3{2.2, 0.1, 2.9}}) {
             auto s = sort_and_check(topo, look(eye, target, 40, 32));
             EXPECT_EQ(s.check.violations, 0) << eye.x << " " << eye.y << " " << eye.z;
@@ -132,16 +132,22 @@ TEST(Sxmpvo, EyeInsideACellOnAFacePlaneAndOnAnEdge) {
 // Orthographic views exactly along grid axes: every pixel ray runs through faces and edges of
 // the integer grid; the exact predicates decide.
 TEST(Sxmpvo, OrthographicAlongGridAxes) {
-    Mesh m = test::tet_grid(4, 3, 2, 1.0, {0, 0, 0}, [](int i, int, int k) { return !(i == 1 && k == 1); },
-                            [](int i, int, int) { return Vec3{i >= 2 ? 1.0 : 0.0, 0, 0}; });
+    Mesh m = test::tet_grid(
+        4, 3, 2, 1.0, {0, 0, 0}, [](int i, int, int k) { return !(i == 1 && k == 1); },
+        [](int i, int, int) {
+            return Vec3{i >= 2 ? 1.0 : 0.0, 0, 0};
+        });
     Topology topo(m);
     for (auto [eye, up] : {std::pair<Vec3, Vec3>{{2.5, 1.5, 10}, {0, 1, 0}},
                            {{2.5, -10, 1}, {0, 0, 1}},
                            {{-10, 1.5, 1}, {0, 0, 1}}}) {
         Vec3 target = eye;
-        if (eye.z == 10) target.z = 0;
-        else if (eye.y == -10) target.y = 0;
-        else target.x = 0;
+        if (eye.z == 10)
+            target.z = 0;
+        else if (eye.y == -10)
+            target.y = 0;
+        else
+            target.x = 0;
         // 10 pixels over height 5 and 12 over width 6: pixel rays at multiples of 0.5.
         auto s = sort_and_check(topo, ortho(eye, target, 5, 12, 10, up));
         EXPECT_EQ(s.check.violations, 0);
@@ -156,8 +162,12 @@ TEST(Sxmpvo, OrthographicAlongGridAxes) {
 TEST(Sxmpvo, RandomViewsOfNonConvexMeshes) {
     std::mt19937 rng(2024);
     std::uniform_real_distribution<double> U(0, 1);
-    Mesh carved = test::tet_grid(5, 4, 3, 1.0, {0, 0, 0}, [](int i, int j, int k) { return (i * 7 + j * 3 + k * 5) % 4 != 0; });
-    Mesh slabs = test::tet_grid(4, 4, 6, 1.0, {0, 0, 0}, nullptr, [](int, int, int k) { return Vec3{0, 0, 0.5 * (k / 2)}; });
+    Mesh carved = test::tet_grid(5, 4, 3, 1.0, {0, 0, 0}, [](int i, int j, int k) {
+        return (i * 7 + j * 3 + k * 5) % 4 != 0;
+    });
+    Mesh slabs = test::tet_grid(4, 4, 6, 1.0, {0, 0, 0}, nullptr, [](int, int, int k) {
+        return Vec3{0, 0, 0.5 * (k / 2)};
+    });
     for (const Mesh* m : {&carved, &slabs}) {
         Topology topo(*m);
         Bounds3 b = m->bounds();
@@ -165,10 +175,12 @@ TEST(Sxmpvo, RandomViewsOfNonConvexMeshes) {
         for (int trial = 0; trial < 12; ++trial) {
             Vec3 dir = normalize(Vec3{U(rng) - 0.5, U(rng) - 0.5, U(rng) - 0.5});
             bool inside = trial % 3 == 0;
-            Vec3 eye = inside ? b.lo + Vec3{U(rng) * b.extent().x, U(rng) * b.extent().y, U(rng) * b.extent().z}
+            Vec3 eye = inside ? b.lo + Vec3{U(rng) * b.extent().x, U(rng) * b.extent().y,
+                                            U(rng) * b.extent().z}
                               : b.center() - 2.5 * b.diagonal() * dir;
             Vec3 target = inside ? eye + dir : b.center();
-            View v = trial % 4 == 1 ? ortho(eye, target, b.diagonal(), 40, 36) : look(eye, target, 40, 36);
+            View v = trial % 4 == 1 ? ortho(eye, target, b.diagonal(), 40, 36)
+                                    : look(eye, target, 40, 36);
             auto s = sort_and_check(topo, v);
             EXPECT_EQ(s.check.violations, 0) << "trial " << trial;
             EXPECT_FALSE(s.res.cyclic()) << "trial " << trial;
@@ -188,11 +200,15 @@ TEST(Sxmpvo, DeepChainDoesNotOverflowTheStack) {
     validate_order(r.order, topo.num_cells());
     EXPECT_FALSE(r.cyclic());
     // Viewed along the chain, the far end comes first.
-    EXPECT_GT(m.points[static_cast<std::size_t>(m.cell(static_cast<std::size_t>(r.order.front()))[0])].x, 39990);
+    EXPECT_GT(
+        m.points[static_cast<std::size_t>(m.cell(static_cast<std::size_t>(r.order.front()))[0])].x,
+        39990);
 }
 
 TEST(Sxmpvo, TwoThreadsGiveTheSameRelations) {
-    Mesh m = test::tet_grid(5, 4, 6, 1.0, {0, 0, 0}, nullptr, [](int, int, int k) { return Vec3{0, 0, 0.3 * k}; });
+    Mesh m = test::tet_grid(5, 4, 6, 1.0, {0, 0, 0}, nullptr, [](int, int, int k) {
+        return Vec3{0, 0, 0.3 * k};
+    });
     Topology topo(m);
     Camera cam(look({-3, -4, 12}, {2.5, 2, 3}, 96, 80));
     SxmpvoSorter sorter(topo);
@@ -208,7 +224,9 @@ TEST(Sxmpvo, TwoThreadsGiveTheSameRelations) {
 // The checks above are not vacuous: the brute-force checker sees the faults of a reversed order
 // and of MPVO without the A-buffer on a disconnected mesh.
 TEST(Sxmpvo, CheckerSeesWrongOrders) {
-    Mesh m = test::tet_grid(4, 4, 6, 1.0, {0, 0, 0}, nullptr, [](int, int, int k) { return Vec3{0, 0, 0.5 * (k / 2)}; });
+    Mesh m = test::tet_grid(4, 4, 6, 1.0, {0, 0, 0}, nullptr, [](int, int, int k) {
+        return Vec3{0, 0, 0.5 * (k / 2)};
+    });
     Topology topo(m);
     // From below: MPVO's sink order (cell index order, bottom slab first) is wrong here.
     Camera cam(look({-3, -4, -10}, {2, 2, 3}, 40, 36));

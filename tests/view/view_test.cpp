@@ -1,10 +1,9 @@
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <numbers>
-
 #include "core/error.h"
 #include "view/view.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <numbers>
 
 using namespace vo;
 
@@ -21,17 +20,20 @@ void expect_invalid(const std::string& json, const std::string& fragment) {
     }
 }
 
-}  // namespace
+} // namespace
 
 TEST(View, ParsesSpecExample) {
     View v = parse_view(R"({"width": 64, "height": 32, "eye": [1, 2, 3], "target": [0, 0, 0],
-                            "up": [0, 0, 1], "projection": "perspective", "fovy_deg": 45.0})", "v");
+                            "up": [0, 0, 1], "projection": "perspective", "fovy_deg": 45.0})",
+                        "v");
     EXPECT_EQ(v.width, 64);
     EXPECT_EQ(v.height, 32);
     EXPECT_EQ(v.eye, (Vec3{1, 2, 3}));
     EXPECT_EQ(v.fovy_deg, 45.0);
-    View o = parse_view(R"({"width": 8, "height": 8, "eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 1, 0],
-                            "projection": "orthographic", "ortho_height": 2.5, "name": "top"})", "v");
+    View o = parse_view(
+        R"({"width": 8, "height": 8, "eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 1, 0],
+                            "projection": "orthographic", "ortho_height": 2.5, "name": "top"})",
+        "v");
     EXPECT_EQ(o.projection, Projection::orthographic);
     EXPECT_EQ(o.ortho_height, 2.5);
     // Round trip through the writer.
@@ -42,21 +44,26 @@ TEST(View, ParsesSpecExample) {
 }
 
 TEST(View, InvalidViewsAreRejected) {
-    const std::string base = R"("eye": [0, 5, 1], "target": [0, 0, 0])";  // default up +z
+    const std::string base = R"("eye": [0, 5, 1], "target": [0, 0, 0])"; // default up +z
     expect_invalid(R"({"width": 0, "height": 8, )" + base + "}", "width");
     expect_invalid(R"({"width": 8.5, "height": 8, )" + base + "}", "width");
-    expect_invalid(R"({"width": 8, "height": 8, "eye": [0, 0, 0], "target": [0, 0, 0]})", "target equals eye");
+    expect_invalid(R"({"width": 8, "height": 8, "eye": [0, 0, 0], "target": [0, 0, 0]})",
+                   "target equals eye");
     expect_invalid(R"({"width": 8, "height": 8, )" + base + R"(, "up": [0, 0, 0]})", "zero vector");
     expect_invalid(R"({"width": 8, "height": 8, )" + base + R"(, "up": [0, 5, 1]})", "parallel");
     expect_invalid(R"({"width": 8, "height": 8, )" + base + R"(, "fovy_deg": 180})", "fovy_deg");
     expect_invalid(R"({"width": 8, "height": 8, )" + base + R"(, "fovy_deg": 0})", "fovy_deg");
-    expect_invalid(R"({"width": 8, "height": 8, )" + base + R"(, "projection": "orthographic", "ortho_height": 0})",
+    expect_invalid(R"({"width": 8, "height": 8, )" + base +
+                       R"(, "projection": "orthographic", "ortho_height": 0})",
                    "ortho_height");
-    expect_invalid(R"({"width": 8, "height": 8, )" + base + R"(, "projection": "orthographic"})", "ortho_height");
-    expect_invalid(R"({"width": 8, "height": 8, )" + base + R"(, "projection": "fisheye"})", "projection");
+    expect_invalid(R"({"width": 8, "height": 8, )" + base + R"(, "projection": "orthographic"})",
+                   "ortho_height");
+    expect_invalid(R"({"width": 8, "height": 8, )" + base + R"(, "projection": "fisheye"})",
+                   "projection");
     expect_invalid(R"({"width": 8, "height": 8, )" + base + R"(, "fov": 30})", "unknown key");
     expect_invalid(R"({"width": 8, "height": 8, "eye": [0, 0], "target": [0, 0, 0]})", "3 numbers");
-    expect_invalid(R"({"width": 8, "height": 8, "eye": [0, 0, 1e999], "target": [0, 0, 0]})", "range");
+    expect_invalid(R"({"width": 8, "height": 8, "eye": [0, 0, 1e999], "target": [0, 0, 0]})",
+                   "range");
     expect_invalid(R"({"height": 8, )" + base + "}", "width");
     expect_invalid(R"({"width": 100000, "height": 100000, )" + base + "}", "width");
     expect_invalid("[1, 2]", "object");
@@ -65,7 +72,8 @@ TEST(View, InvalidViewsAreRejected) {
 // SPEC §1: f = normalize(target - eye), r = normalize(f x up), u = r x f; pixel centres.
 TEST(Camera, PixelRaysFollowTheSpec) {
     View v;
-    v.width = 4, v.height = 2, v.eye = {0, 0, 0}, v.target = {0, 0, -1}, v.up = {0, 1, 0}, v.fovy_deg = 90;
+    v.width = 4, v.height = 2, v.eye = {0, 0, 0}, v.target = {0, 0, -1}, v.up = {0, 1, 0},
+    v.fovy_deg = 90;
     Camera cam(v);
     EXPECT_EQ(cam.forward(), (Vec3{0, 0, -1}));
     EXPECT_EQ(cam.right(), (Vec3{1, 0, 0}));
@@ -103,9 +111,10 @@ TEST(Camera, FacingIsExactAndZeroWhenEdgeOn) {
     Camera cam(v);
     ExactContext ctx;
     Vec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
-    EXPECT_EQ(cam.facing(a, b, c, ctx), Sign::positive);  // normal +z, towards the eye
+    EXPECT_EQ(cam.facing(a, b, c, ctx), Sign::positive); // normal +z, towards the eye
     EXPECT_EQ(cam.facing(a, c, b, ctx), Sign::negative);
-    EXPECT_EQ(cam.facing({0, 0, 0}, {1, 0, 0}, {0, 0, 1}, ctx), Sign::zero);  // the eye in the plane y = 0
+    EXPECT_EQ(cam.facing({0, 0, 0}, {1, 0, 0}, {0, 0, 1}, ctx),
+              Sign::zero); // the eye in the plane y = 0
     View o = v;
     o.projection = Projection::orthographic, o.ortho_height = 1;
     Camera oc(o);
@@ -121,7 +130,8 @@ TEST(FramedView, SeesTheWholeBox) {
         for (Projection p : {Projection::perspective, Projection::orthographic}) {
             Camera cam(framed_view(b, dir, 64, 48, p));
             for (int k = 0; k < 8; ++k) {
-                Vec3 corner{k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y, k & 4 ? b.hi.z : b.lo.z};
+                Vec3 corner{k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y,
+                            k & 4 ? b.hi.z : b.lo.z};
                 Vec2 q = cam.project(corner);
                 EXPECT_GE(q.x, 0);
                 EXPECT_LE(q.x, 64);

@@ -1,11 +1,10 @@
 // The embedded variant of `cyclic`: a ring of tetrahedral sticks inside a box filled by TetGen.
+#include "core/error.h"
 #include "families/build.h"
 #include "families/cyclic_embedded.h"
 #include "families/detmath.h"
 #include "families/tetgen/tetgen_run.h"
-
 #include "mesh/topology.h"
-#include "core/error.h"
 
 #include <cmath>
 #include <string>
@@ -101,19 +100,20 @@ std::string fill_defect(const Mesh& m, const Bounds3& box) {
 } // namespace
 
 // When TetGen crashes or its mesh does not fill the box exactly once, the generator tries again
-// with "pYY" (no Steiner points on interior facets either), then both with the box grown by 1/8;
-// after kAttempts it refuses with UsageError.
+// with the box grown by 1/8 (pYY, no Steiner points on interior facets, crashed TetGen more
+// often); after kAttempts it refuses with UsageError (about 1 seed in 100).
 Mesh make_embedded_cycle(const CyclicParams& p, const Limits& limits) {
-    constexpr int kAttempts = 6;
+    constexpr int kAttempts = 4;
     Mesh sticks = make_sticks(p.sticks, limits);
     std::string why;
     for (int attempt = 0; attempt < kAttempts; ++attempt) {
-        TetgenInput in = plc_of(sticks, p.margin + (attempt / 2) / 8.0);
+        TetgenInput in = plc_of(sticks, p.margin + attempt / 8.0);
         Bounds3 box;
-        for (std::size_t i = sticks.num_points(); i < in.points.size(); ++i) box.extend(in.points[i]);
+        for (std::size_t i = sticks.num_points(); i < in.points.size(); ++i)
+            box.extend(in.points[i]);
         TetgenOutput out;
         try {
-            out = run_tetgen(kName, in, attempt % 2 == 0 ? "pY" : "pYY", limits.max_points);
+            out = run_tetgen(kName, in, "pY", limits.max_points);
         } catch (const UsageError& e) {
             why = e.what();
             continue;

@@ -14,6 +14,19 @@
 
 namespace vo::families {
 
+#if defined(__SANITIZE_ADDRESS__)
+#define VO_TETGEN_IN_PROCESS 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define VO_TETGEN_IN_PROCESS 1
+#endif
+#endif
+#ifdef VO_TETGEN_IN_PROCESS
+const bool kIsolateTetgen = false;
+#else
+const bool kIsolateTetgen = true;
+#endif
+
 namespace {
 
 void fill_points(tetgenio& io, const std::vector<Vec3>& pts) {
@@ -108,8 +121,8 @@ void check_input(const std::string& family, const TetgenInput& in) {
 
 // TetGen's raw output, as the child process sends it through the pipe.
 struct RawOutput {
-    std::vector<double> points;  // 3 per point
-    std::vector<int32_t> tets;   // 4 per tetrahedron
+    std::vector<double> points; // 3 per point
+    std::vector<int32_t> tets;  // 4 per tetrahedron
     int32_t corners = 4;
 };
 
@@ -196,10 +209,16 @@ std::vector<char> read_all(int fd) {
 }
 
 std::string signal_text(int sig) {
-    std::string name = sig == SIGABRT ? " (an assertion failed)"
+    std::string name = sig == SIGABRT   ? " (an assertion failed)"
                        : sig == SIGSEGV ? " (a segmentation fault)"
                                         : "";
     return "crashed with signal " + std::to_string(sig) + name;
+}
+
+[[noreturn]] void tetgen_failed(const std::string& family, const std::string& sw, int64_t code) {
+    if (code == 1) throw ResourceError("gen " + family + ": TetGen ran out of memory");
+    throw UsageError("gen " + family + ": TetGen failed (" + failure_text(static_cast<int>(code)) +
+                     ") with switches '" + sw + "'; try another seed or resolution");
 }
 
 // Parses the child's bytes; throws for a crash, a TetGen failure or a short message.
@@ -211,9 +230,7 @@ RawOutput parse_child(const std::string& family, const std::string& sw,
     int64_t head[4];
     if (buf.size() < sizeof head) throw UsageError(where + "process ended without output" + hint);
     std::memcpy(head, buf.data(), sizeof head);
-    if (head[0] == 1) throw ResourceError(where + "ran out of memory");
-    if (head[0] != 0)
-        throw UsageError(where + "failed (" + failure_text(static_cast<int>(head[0])) + ")" + hint);
+    if (head[0] != 0) tetgen_failed(family, sw, head[0]);
     RawOutput r;
     const std::size_t np = static_cast<std::size_t>(std::max<int64_t>(head[1], 0));
     const std::size_t nt = static_cast<std::size_t>(std::max<int64_t>(head[2], 0));
@@ -222,11 +239,35 @@ RawOutput parse_child(const std::string& family, const std::string& sw,
     if (buf.size() != sizeof head + np * 3 * sizeof(double) + nt * nc * sizeof(int))
         throw UsageError(where + "process sent a truncated result" + hint);
     r.points.resize(3 * np), r.tets.resize(nc * nt);
-    std::memcpy(r.points.data(), buf.data() + sizeof head, r.points.size() * sizeof(double));
     std::vector<int> ids(nc * nt);
-    std::memcpy(ids.data(), buf.data() + sizeof head + r.points.size() * sizeof(double),
-                ids.size() * sizeof(int));
+    if (!r.points.empty()) // memcpy needs non-null pointers even for zero bytes
+        std::memcpy(r.points.data(), buf.data() + sizeof head, r.points.size() * sizeof(double));
+    if (!ids.empty())
+        std::memcpy(ids.data(), buf.data() + sizeof head + r.points.size() * sizeof(double),
+                    ids.size() * sizeof(int));
     for (std::size_t i = 0; i < ids.size(); ++i) r.tets[i] = ids[i];
+    return r;
+}
+
+// TetGen in this process (sanitizer builds: their allocator is not fork-safe in a threaded
+// process, a forked child can wait forever on a lock another thread held).
+RawOutput run_in_process(const std::string& family, const TetgenInput& in, std::string sw) {
+    tetgenio tin, tout;
+    tin.firstnumber = 0;
+    fill_points(tin, in.points);
+    fill_facets(tin, in.facets);
+    fill_holes(tin, in.holes);
+    try {
+        tetrahedralize(sw.data(), &tin, &tout);
+    } catch (int code) {
+        tetgen_failed(family, sw, code == 0 ? -1 : code);
+    }
+    RawOutput r;
+    r.corners = tout.numberofcorners;
+    const std::size_t np = static_cast<std::size_t>(std::max(tout.numberofpoints, 0));
+    const std::size_t nt = static_cast<std::size_t>(std::max(tout.numberoftetrahedra, 0));
+    if (np > 0) r.points.assign(tout.pointlist, tout.pointlist + 3 * np);
+    if (nt > 0 && r.corners == 4) r.tets.assign(tout.tetrahedronlist, tout.tetrahedronlist + 4 * nt);
     return r;
 }
 
@@ -235,7 +276,8 @@ RawOutput parse_child(const std::string& family, const std::string& sw,
 // such a crash becomes a UsageError instead of killing the caller.
 RawOutput run_isolated(const std::string& family, const TetgenInput& in, const std::string& sw) {
     int fds[2];
-    if (::pipe(fds) != 0) throw ResourceError("gen " + family + ": cannot create a pipe for TetGen");
+    if (::pipe(fds) != 0)
+        throw ResourceError("gen " + family + ": cannot create a pipe for TetGen");
     pid_t pid = ::fork();
     if (pid < 0) {
         ::close(fds[0]), ::close(fds[1]);
@@ -260,7 +302,9 @@ TetgenOutput run_tetgen(const std::string& family, const TetgenInput& in,
                         const std::string& switches, uint64_t max_points) {
     check_input(family, in);
     const std::string sw = switches + "Qz";
-    return collect(family, in, run_isolated(family, in, sw), max_points);
+    return collect(family, in,
+                   kIsolateTetgen ? run_isolated(family, in, sw) : run_in_process(family, in, sw),
+                   max_points);
 }
 
 } // namespace vo::families

@@ -36,6 +36,10 @@ struct TetgenOutput {
 // intersecting surfaces crash it too: callers must pass disjoint, non-intersecting surfaces.
 // TetGen runs in a child process (fork + pipe): an assertion or a crash inside it on an input
 // that passed these checks becomes UsageError("gen FAMILY: TetGen crashed with signal ...").
+// AddressSanitizer builds run it in-process instead (kIsolateTetgen false): the sanitizer's
+// allocator is not fork-safe in a threaded process.
+extern const bool kIsolateTetgen;
+
 TetgenOutput run_tetgen(const std::string& family, const TetgenInput& in,
                         const std::string& switches, uint64_t max_points);
 
