@@ -213,12 +213,7 @@ SortResult MutantSorter::sort(const Camera& cam, const SortOptions& opt) const {
     res.broken = std::move(dfs.broken);
     st.broken_relations = dfs.broken_count, st.sinks = dfs.sinks;
     if (dfs.broken_count > 0 && opt.find_cycles) {
-        res.cycles = find_cycles(graph, opt.max_cycles, st.cyclic_components);
-        for (Cycle& c : res.cycles) {
-            c.verified = true;
-            for (const Relation& r : c.steps)
-                c.verified = c.verified && verify_relation(r, topo_, cam);
-        }
+        res.cycles = find_verified_cycles(graph, opt.max_cycles, st.cyclic_components, topo_, cam);
     }
     st.exact = ctx.stats;
     return res;

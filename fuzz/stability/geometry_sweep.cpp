@@ -1,7 +1,6 @@
 // The geometry sweep (stability.h): scale, offset, slivers, needles, near-coplanar faces, tiny
 // cells. Every mesh is acyclic by construction (subsets of rectilinear grids, separated
 // components), so every exact case must pass.
-#include "families/carved.h"
 #include "families/exact_ops.h"
 #include "families/stiff.h"
 #include "families/views.h"
@@ -22,20 +21,6 @@ int image_size(const Options& opt) {
     return opt.quick ? 32 : opt.image;
 }
 
-// The mesh of the scale and offset groups: a 4^3 Kuhn grid with boxes carved out (nonconvex,
-// disconnected in places, integer coordinates, so that integer offsets are exact).
-Mesh carved_base() {
-    families::CarvedParams p;
-    p.nx = p.ny = p.nz = 4, p.carve = 0.3, p.seed = 3;
-    return families::make_carved(p);
-}
-
-std::string real_text(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return buf;
-}
-
 // A perspective and an orthographic view from a generic direction (dyadic eye and target).
 std::vector<NamedCaseView> generic_views(const Bounds3& box, int size) {
     return {
@@ -54,7 +39,7 @@ NamedCaseView lattice(const Bounds3& box, int axis, double phase, int size) {
 }
 
 void scale_group(const Options& opt, std::vector<OrderCase>& out) {
-    Mesh base = carved_base();
+    Mesh base = carved_grid();
     const double diag = base.bounds().diagonal();
     std::vector<NamedCaseView> views = generic_views(base.bounds(), image_size(opt));
     std::vector<int> exps;
@@ -85,7 +70,7 @@ void scale_group(const Options& opt, std::vector<OrderCase>& out) {
 }
 
 void offset_group(const Options& opt, std::vector<OrderCase>& out) {
-    Mesh base = carved_base();
+    Mesh base = carved_grid();
     const double diag = base.bounds().diagonal();
     std::vector<NamedCaseView> views = generic_views(base.bounds(), image_size(opt));
     views.push_back(lattice(base.bounds(), 2, 0.0, image_size(opt)));

@@ -5,6 +5,7 @@
 #include "stability/naive_integrator.h"
 #include "stability/reference_integral.h"
 #include "stability/stability.h"
+#include "stability/sweep_util.h"
 
 #include <cmath>
 #include <cstdio>
@@ -40,11 +41,6 @@ struct Tfs {
         {{0, 0.5, 0.5, 0.5, 0}, {0.5, 0.5, 0.5, 0.5, 0}, {1, 0.9, 0.3, 0.2, 4}}, "zero below 0.5");
 };
 
-std::string real_text(double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return buf;
-}
 std::string exact_text(double v) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.17g", v);

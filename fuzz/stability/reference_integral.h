@@ -1,6 +1,6 @@
 #pragma once
-// High-precision references for the segment integrator (copied from
-// tests/render/reference_integral.h for the stability report): 50-digit arithmetic
+// High-precision references for the segment integrator, shared by the stability report and the
+// integrator tests (tests/render): 50-digit arithmetic
 // (Boost.Multiprecision cpp_bin_float_50), Gauss-Legendre quadrature of the defining integral
 // of SPEC §4, and erfcx / Dawson references. Independent of lib/render's formulas: the pieces
 // are found from the control points directly and the colour integral is summed numerically.
@@ -13,7 +13,7 @@
 #include <cmath>
 #include <vector>
 
-namespace vo::stability::ref {
+namespace vo::ref {
 
 using Real = boost::multiprecision::cpp_bin_float_50;
 
@@ -228,4 +228,4 @@ inline double rel_error(double got, const Real& want, double tiny = 1e-300) {
     return to_double(abs(Real(got) - want) / scale);
 }
 
-} // namespace vo::stability::ref
+} // namespace vo::ref

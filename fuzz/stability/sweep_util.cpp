@@ -1,8 +1,23 @@
 #include "stability/sweep_util.h"
 
+#include "families/carved.h"
+
 #include <cmath>
+#include <cstdio>
 
 namespace vo::stability {
+
+Mesh carved_grid() {
+    families::CarvedParams p;
+    p.nx = p.ny = p.nz = 4, p.carve = 0.3, p.seed = 3;
+    return families::make_carved(p);
+}
+
+std::string real_text(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
 
 Mesh transformed(const Mesh& m, double scale, const Vec3& offset) {
     Mesh out = m;

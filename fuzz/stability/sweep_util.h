@@ -36,6 +36,13 @@ void run_views(const MeshRig& rig, const TransferFunction& tf, const std::string
                const Options& opt, std::vector<OrderCase>& out,
                std::vector<ExactArtifacts>* keep = nullptr);
 
+// The mesh of the geometry and view sweeps: a 4^3 Kuhn grid with 30 % of its boxes carved out
+// (nonconvex, disconnected in places, integer coordinates, so that integer offsets are exact).
+Mesh carved_grid();
+
+// A real number in three significant digits, for the parameter column.
+std::string real_text(double v);
+
 // A generic direction for framed views (no axis, no face plane of a grid).
 inline Vec3 generic_direction() {
     return {0.42, -0.57, 0.71};

@@ -2,7 +2,6 @@
 // orthographic views whose rays run through edges, fields of view from 1e-3 to 179 degrees, and
 // cyclic views. The mesh is the carved grid of the geometry sweep (acyclic by construction) and
 // a ring of interlocking sticks (cyclic from its truth views).
-#include "families/carved.h"
 #include "families/cyclic.h"
 #include "families/exact_ops.h"
 #include "families/sticks.h"
@@ -18,18 +17,6 @@ namespace vo::stability {
 namespace {
 
 constexpr const char* kSweep = "views";
-
-Mesh carved_mesh() {
-    families::CarvedParams p;
-    p.nx = p.ny = p.nz = 4, p.carve = 0.3, p.seed = 3;
-    return families::make_carved(p);
-}
-
-std::string real_text(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return buf;
-}
 
 NamedCaseView named(const families::NamedView& v, const std::string& param = "") {
     return {v.name, param, v.view};
@@ -104,7 +91,7 @@ std::vector<NamedCaseView> fov_views(const Bounds3& box, int size, bool quick) {
 }
 
 void carved_views(const Options& opt, std::vector<OrderCase>& out) {
-    MeshRig rig(carved_mesh());
+    MeshRig rig(carved_grid());
     const Mesh& m = rig.mesh();
     const Bounds3 box = m.bounds();
     const int size = opt.quick ? 32 : opt.image;

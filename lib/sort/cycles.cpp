@@ -172,4 +172,14 @@ bool verify_relation(const Relation& r, const Topology& topo, const Camera& cam)
     return order != Sign::positive; // the back face is not farther than the front face
 }
 
+std::vector<Cycle> find_verified_cycles(const RelationGraph& g, int max_cycles, int64_t& components,
+                                        const Topology& topo, const Camera& cam) {
+    std::vector<Cycle> cycles = find_cycles(g, max_cycles, components);
+    for (Cycle& c : cycles) {
+        c.verified = true;
+        for (const Relation& r : c.steps) c.verified = c.verified && verify_relation(r, topo, cam);
+    }
+    return cycles;
+}
+
 } // namespace vo

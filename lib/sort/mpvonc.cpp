@@ -96,12 +96,7 @@ SortResult MpvoncSorter::sort(const Camera& cam, const SortOptions& opt) const {
                     dfs.stack_bytes + res.order.capacity() * sizeof(int32_t);
 
     if (dfs.broken_count > 0 && opt.find_cycles) {
-        res.cycles = find_cycles(graph, opt.max_cycles, st.cyclic_components);
-        for (Cycle& c : res.cycles) {
-            c.verified = true;
-            for (const Relation& r : c.steps)
-                c.verified = c.verified && verify_relation(r, topo_, cam);
-        }
+        res.cycles = find_verified_cycles(graph, opt.max_cycles, st.cyclic_components, topo_, cam);
         st.times.cycles = clock.lap();
     }
     st.exact = ctx.stats;

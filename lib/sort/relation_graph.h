@@ -75,4 +75,8 @@ std::vector<Cycle> find_cycles(const RelationGraph& g, int max_cycles, int64_t& 
 // front-facing triangle.
 bool verify_relation(const Relation& r, const Topology& topo, const Camera& cam);
 
+// find_cycles, with every cycle's `verified` set by verify_relation on each of its steps (exact).
+std::vector<Cycle> find_verified_cycles(const RelationGraph& g, int max_cycles, int64_t& components,
+                                        const Topology& topo, const Camera& cam);
+
 } // namespace vo

@@ -1,7 +1,7 @@
 // The approximate integrators, the Integrator dispatcher, X-ray and MIP helpers.
 #include "core/error.h"
-#include "reference_integral.h"
 #include "render/integrator.h"
+#include "stability/reference_integral.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,8 +1,8 @@
 // integrate_segment against the 50-digit reference: random transfer functions, the special
 // cases of HARD-PARTS §8 (zero length, constant scalar, last-digit scalars, jumps, partly zero
 // tau), composition, bounds.
-#include "reference_integral.h"
 #include "render/integrator.h"
+#include "stability/reference_integral.h"
 
 #include <cmath>
 #include <cstdio>

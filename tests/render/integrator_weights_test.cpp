@@ -1,7 +1,7 @@
 // emission_weights against the 50-digit reference, regime by regime and at every seam.
-#include "reference_integral.h"
 #include "render/integrator.h"
 #include "render/integrator_tables.h"
+#include "stability/reference_integral.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,5 +1,5 @@
-#include "reference_integral.h"
 #include "render/special_functions.h"
+#include "stability/reference_integral.h"
 
 #include <cmath>
 #include <cstdio>
