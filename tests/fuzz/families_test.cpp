@@ -4,6 +4,7 @@
 #include "families/registry.h"
 #include "families/rng.h"
 #include "families/slabs.h"
+#include "family_cases.h"
 #include "mesh_checks.h"
 
 #include <cmath>
@@ -25,19 +26,6 @@ std::map<std::string, std::string> small_params(const std::string& family) {
     if (family == "helix") return {{"cells", "3000"}, {"turns", "2"}};
     if (family == "spheres") return {{"count", "2"}, {"layers", "2"}};
     return {};
-}
-
-// FNV-1a over the bytes of the points, scalars and connectivity.
-uint64_t fingerprint(const Mesh& m) {
-    uint64_t h = 0xcbf29ce484222325ull;
-    auto mix = [&](const void* data, std::size_t n) {
-        const unsigned char* b = static_cast<const unsigned char*>(data);
-        for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 0x100000001b3ull;
-    };
-    mix(m.points.data(), m.points.size() * sizeof(Vec3));
-    mix(m.point_scalars.data(), m.point_scalars.size() * sizeof(double));
-    mix(m.connectivity.data(), m.connectivity.size() * sizeof(int32_t));
-    return h;
 }
 
 } // namespace
@@ -256,7 +244,7 @@ TEST(Registry, FingerprintsArePinned) {
     for (const auto& [name, value] : expected) {
         std::map<std::string, std::string> params = small_params(name);
         if (name == "slabs") params["jitter"] = "0.05", params["rx"] = "30";
-        uint64_t got = fingerprint(families::generate(name, params, 5));
+        uint64_t got = test::mesh_fingerprint(families::generate(name, params, 5));
         EXPECT_EQ(got, value) << name << " 0x" << std::hex << got;
     }
 }
