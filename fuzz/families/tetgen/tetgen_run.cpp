@@ -60,6 +60,14 @@ void fill_holes(tetgenio& io, const std::vector<Vec3>& holes) {
         for (int k = 0; k < 3; ++k) io.holelist[3 * i + k] = holes[i][k];
 }
 
+// TetGen's input: zero-based points, one polygon per facet, hole points.
+void fill_input(tetgenio& io, const TetgenInput& in) {
+    io.firstnumber = 0;
+    fill_points(io, in.points);
+    fill_facets(io, in.facets);
+    fill_holes(io, in.holes);
+}
+
 std::string failure_text(int code) {
     switch (code) {
     case 2:
@@ -174,10 +182,7 @@ bool write_all(int fd, const void* data, std::size_t n) {
 // The child: runs TetGen and sends status, points and tetrahedra; never returns.
 [[noreturn]] void tetgen_child(int fd, const TetgenInput& in, std::string sw) {
     tetgenio tin, tout;
-    tin.firstnumber = 0;
-    fill_points(tin, in.points);
-    fill_facets(tin, in.facets);
-    fill_holes(tin, in.holes);
+    fill_input(tin, in);
     int32_t status = 0;
     try {
         tetrahedralize(sw.data(), &tin, &tout);
@@ -253,10 +258,7 @@ RawOutput parse_child(const std::string& family, const std::string& sw,
 // process, a forked child can wait forever on a lock another thread held).
 RawOutput run_in_process(const std::string& family, const TetgenInput& in, std::string sw) {
     tetgenio tin, tout;
-    tin.firstnumber = 0;
-    fill_points(tin, in.points);
-    fill_facets(tin, in.facets);
-    fill_holes(tin, in.holes);
+    fill_input(tin, in);
     try {
         tetrahedralize(sw.data(), &tin, &tout);
     } catch (int code) {
@@ -267,7 +269,8 @@ RawOutput run_in_process(const std::string& family, const TetgenInput& in, std::
     const std::size_t np = static_cast<std::size_t>(std::max(tout.numberofpoints, 0));
     const std::size_t nt = static_cast<std::size_t>(std::max(tout.numberoftetrahedra, 0));
     if (np > 0) r.points.assign(tout.pointlist, tout.pointlist + 3 * np);
-    if (nt > 0 && r.corners == 4) r.tets.assign(tout.tetrahedronlist, tout.tetrahedronlist + 4 * nt);
+    if (nt > 0 && r.corners == 4)
+        r.tets.assign(tout.tetrahedronlist, tout.tetrahedronlist + 4 * nt);
     return r;
 }
 
