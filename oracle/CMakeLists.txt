@@ -1,7 +1,7 @@
 # oracle/: the Embree ray-per-pixel oracle (exact coverage and depth order per pixel) and verify
 # helpers. Its exact fallbacks are lib/predicates' (CGAL Mpzf there).
 set(VISORDER_ORACLE_SOURCES cell_table.cpp cell_clip.cpp cell_clip_general.cpp embree_scene.cpp
-    oracle.cpp walk.cpp oracle_image.cpp pixel_lists.cpp verify.cpp verification.cpp
+    oracle.cpp tet_links.cpp walk.cpp oracle_image.cpp pixel_lists.cpp verify.cpp verification.cpp
     bench_runner.cpp)
 add_library(visorder_oracle STATIC ${VISORDER_ORACLE_SOURCES})
 target_include_directories(visorder_oracle PUBLIC ${PROJECT_SOURCE_DIR})

@@ -23,6 +23,8 @@
 
 namespace vo::oracle_detail {
 
+struct TetLinks;
+
 // The exact fallbacks of edge signs on the current ray, keyed by the edge's global vertex ids
 // (smaller first), so that the cells sharing an edge evaluate it exactly once per ray. A small
 // open-addressing table, invalidated per ray by a generation counter; when a probe finds no
@@ -86,8 +88,9 @@ struct ClipCounters {
 // sign of N.d of its triangle: entering ends (t_in) are front-facing (-), exiting ends (+).
 class EndGeometry {
   public:
-    EndGeometry(const Mesh& mesh, const CellTable& cells, double filter_scale)
-        : mesh_(mesh), cells_(cells), scale_(filter_scale) {}
+    EndGeometry(const Mesh& mesh, const CellTable& cells, double filter_scale,
+                const TetLinks* links = nullptr)
+        : mesh_(mesh), cells_(cells), scale_(filter_scale), links_(links) {}
 
     // Exact: sign(t(a) - t(b)).
     Sign compare(EndCode a, Sign sigma_a, EndCode b, Sign sigma_b, const RayFrame& f,
@@ -105,6 +108,8 @@ class EndGeometry {
 
     const Mesh& mesh() const { return mesh_; }
     const CellTable& cells() const { return cells_; }
+    // The walk's tetrahedron records (nullptr: the walk reads CellTable only).
+    const TetLinks* links() const { return links_; }
     const Vec3& point(int32_t tri, int corner) const;
     double scalar(int32_t vertex) const {
         return mesh_.point_scalars.empty() ? 0.0
@@ -115,6 +120,7 @@ class EndGeometry {
     const Mesh& mesh_;
     const CellTable& cells_;
     double scale_;
+    const TetLinks* links_;
 };
 
 // Appends the segments of ray `f` in cell `c` (none, one, or several for a non-convex cell),

@@ -8,6 +8,7 @@
 #include "oracle/cell_clip.h"
 #include "oracle/cell_table.h"
 #include "oracle/embree_scene.h"
+#include "oracle/tet_links.h"
 #include "oracle/walk.h"
 #include "raster/pixel_grid.h"
 
@@ -208,6 +209,7 @@ Oracle::Oracle(const Mesh& mesh, const Topology& topology, OracleOptions options
     : mesh_(&mesh), topology_(&topology), options_(options) {
     Stopwatch sw;
     cells_ = std::make_unique<CellTable>(mesh, topology);
+    if (options_.walk) links_ = std::make_unique<oracle_detail::TetLinks>(mesh, *cells_);
     SceneFrame frame = SceneFrame::of(mesh);
     frame_centre_ = frame.centre;
     frame_scale_ = frame.scale;
@@ -279,7 +281,7 @@ OracleStats Oracle::run(const Camera& camera, unsigned threads, const RowSink& s
                        return *wide_cells;
                    },
                    &eye_cells, options_.walk, options_.force_general};
-    EndGeometry geo(*mesh_, *cells_, std::fmax(1.0, frame_scale_));
+    EndGeometry geo(*mesh_, *cells_, std::fmax(1.0, frame_scale_), links_.get());
     const int rows = std::max(1, options_.rows_per_task);
     const auto tasks = static_cast<std::size_t>((height + rows - 1) / rows);
     std::vector<Worker> workers(threads);

@@ -2,8 +2,10 @@
 #include "oracle/walk.h"
 
 #include "oracle/cell_work.h"
+#include "oracle/tet_links.h"
 
 #include <algorithm>
+#include <climits>
 
 namespace vo::oracle_detail {
 
@@ -34,6 +36,7 @@ class Walker {
     Walker(const EndGeometry& g, const RayFrame& f, bool force_general, WalkScratch& s,
            ExactContext& ctx, ClipCounters& cc, WalkCounters& wc, std::vector<RawSegment>& out)
         : g_(g), f_(f), s_(s), ctx_(ctx), cc_(cc), wc_(wc), out_(out),
+          links_(g.links() && !g.links()->empty() ? g.links() : nullptr),
           max_steps_(4 * g.cells().cells.size() + 64), force_general_(force_general) {}
 
     // Walks from entering triangle `tri` until the ray leaves the mesh; returns the exterior
@@ -48,13 +51,17 @@ class Walker {
         int32_t tri = -1;
         bool strict = true;
         RayHit hit{};
-        FaceSeed seed; // for the next cell
+        FaceSeed seed;            // for the next cell
+        int32_t next = kViaTwin;  // TetLink::next of the exit, or kViaTwin: CellTable::twin
     };
+    static constexpr int32_t kViaTwin = INT32_MIN;
     bool convex_step(int32_t cell, int32_t in_tri, bool in_strict, const RayHit& hin,
                      const FaceSeed* seed, Exit& e);
     bool tet_step(int32_t cell, int32_t in_tri, bool in_strict, const RayHit& hin,
                   const FaceSeed& seed, Exit& e);
     void emit(int32_t cell, int32_t in_tri, bool in_strict, const RayHit& hin, Exit& e);
+    void emit_with_hit(int32_t cell, int32_t in_tri, bool in_strict, const RayHit& hin,
+                       const Exit& e);
     bool general_step(int32_t cell, int32_t in_tri, const FaceSeed* seed, Exit& e);
     RayHit entry_hit(int32_t tri, const RayHit* carried) const {
         return carried ? *carried : g_.plane_hit(tri, f_);
@@ -67,6 +74,7 @@ class Walker {
     ClipCounters& cc_;
     WalkCounters& wc_;
     std::vector<RawSegment>& out_;
+    const TetLinks* links_;
     std::size_t max_steps_;
     bool force_general_;
 };
@@ -99,8 +107,14 @@ bool Walker::convex_step(int32_t cell, int32_t in_tri, bool in_strict, const Ray
 
 // The segment of a convex cell from its entry to exit e (and e's hit values).
 void Walker::emit(int32_t cell, int32_t in_tri, bool in_strict, const RayHit& hin, Exit& e) {
-    if (!(in_strict && e.strict)) ++cc_.edge_vertex;
     e.hit = g_.plane_hit(e.tri, f_);
+    emit_with_hit(cell, in_tri, in_strict, hin, e);
+}
+
+// The same with e.hit already set.
+void Walker::emit_with_hit(int32_t cell, int32_t in_tri, bool in_strict, const RayHit& hin,
+                           const Exit& e) {
+    if (!(in_strict && e.strict)) ++cc_.edge_vertex;
     // Two strict crossings are distinct points; otherwise equal plane parameters are a graze.
     if ((in_strict && e.strict) ||
         g_.compare(in_tri, Sign::negative, e.tri, Sign::positive, f_, ctx_) == Sign::negative)
@@ -112,57 +126,61 @@ void Walker::emit(int32_t cell, int32_t in_tri, bool in_strict, const RayHit& hi
 // A tetrahedron entered through in_tri, whose three vertices, ray values and edge signs the
 // previous cell handed over (seed): only the fourth vertex and its three edges are new. Every
 // sign is the one CellWork would compute (the same filter and exact fallback, the same stored
-// orientation: smaller global id first), so the walk stays the same walk, only cheaper.
+// orientation: smaller global id first), so the walk stays the same walk, only cheaper. All of
+// the cell comes from its TetLink and its vertices' WalkVertex records (tet_links.h).
 bool Walker::tet_step(int32_t cell, int32_t in_tri, bool in_strict, const RayHit& hin,
                       const FaceSeed& seed, Exit& e) {
-    const CellTable& cells = g_.cells();
-    const CellGeom& geom = cells.cells[static_cast<std::size_t>(cell)];
-    const std::span<const int32_t> ids = g_.mesh().cell(static_cast<std::size_t>(cell));
-    const auto& pts = g_.mesh().points;
+    const TetLink& L = links_->cells[static_cast<std::size_t>(cell)];
+    // The walk is a chain of dependent loads, one cell record a step: fetch the records the ray
+    // may go on to while this cell's signs are computed.
+    for (int k = 0; k < 4; ++k)
+        if (L.next[k] >= 0) __builtin_prefetch(&links_->cells[static_cast<std::size_t>(L.next[k] >> 2)]);
+    const auto vert = [&](int k) -> const WalkVertex& {
+        return links_->vertices[static_cast<std::size_t>(L.id[k])];
+    };
     VertexRay vr[4];
     int loc_of_seed[3] = {-1, -1, -1}, fourth = -1;
     for (int k = 0; k < 4; ++k) {
         int j = 0;
-        while (j < 3 && seed.id[j] != ids[static_cast<std::size_t>(k)]) ++j;
+        while (j < 3 && seed.id[j] != L.id[k]) ++j;
         if (j == 3)
             fourth = k;
         else
             loc_of_seed[j] = k, vr[k] = seed.vr[j];
     }
     if (fourth < 0 || loc_of_seed[0] < 0 || loc_of_seed[1] < 0 || loc_of_seed[2] < 0) return false;
-    auto id = [&](int k) { return ids[static_cast<std::size_t>(k)]; };
-    auto pt = [&](int k) -> const Vec3& { return pts[static_cast<std::size_t>(id(k))]; };
+    auto id = [&](int k) { return L.id[k]; };
+    auto pt = [&](int k) -> const Vec3& { return vert(k).p; };
     vr[fourth] = vertex_ray(pt(fourth), f_);
     // s[a][b]: the sign of det(p_a, p_b, d) oriented a -> b (local vertex indices); sp likewise
     // for the perturbed sign, computed only where s is zero.
     int8_t sg[4][4], spt[4][4];
-    auto set = [&](int a, int b, int8_t stored, int8_t* table) { // stored: smaller id first
+    auto set = [&](int a, int b, int8_t stored, int8_t (&table)[4][4]) { // smaller id first
         int8_t v = id(a) < id(b) ? stored : static_cast<int8_t>(-stored);
         if (stored == kUnknown) v = kUnknown;
-        (table == &sg[0][0] ? sg : spt)[a][b] = v;
-        (table == &sg[0][0] ? sg : spt)[b][a] = v == kUnknown ? kUnknown : static_cast<int8_t>(-v);
+        table[a][b] = v;
+        table[b][a] = v == kUnknown ? kUnknown : static_cast<int8_t>(-v);
     };
     for (int j = 0; j < 3; ++j)
         for (int l = j + 1; l < 3; ++l) {
             const int pr = FaceSeed::pair(j, l);
-            set(loc_of_seed[j], loc_of_seed[l], seed.s0[pr], &sg[0][0]);
-            set(loc_of_seed[j], loc_of_seed[l], seed.sp[pr], &spt[0][0]);
+            set(loc_of_seed[j], loc_of_seed[l], seed.s0[pr], sg);
+            set(loc_of_seed[j], loc_of_seed[l], seed.sp[pr], spt);
         }
     const double dmax = detail::max_abs3(f_.ray.dir);
-    for (int j = 0; j < 3; ++j) // a sign the previous cell did not need (defensive)
-        for (int l = j + 1; l < 3; ++l) {
-            int a = loc_of_seed[j], b = loc_of_seed[l];
-            if (sg[a][b] != kUnknown) continue;
-            if (id(a) > id(b)) std::swap(a, b);
-            Sign sv = ray_edge_sign(vr[a], vr[b], pt(a), pt(b), id(a), id(b), dmax, f_, ctx_);
-            set(a, b, static_cast<int8_t>(to_int(sv)), &sg[0][0]);
-        }
-    for (int j = 0; j < 3; ++j) {
-        int a = loc_of_seed[j], b = fourth;
+    auto edge_sign = [&](int a, int b) {
         if (id(a) > id(b)) std::swap(a, b);
         Sign sv = ray_edge_sign(vr[a], vr[b], pt(a), pt(b), id(a), id(b), dmax, f_, ctx_);
-        set(a, b, static_cast<int8_t>(to_int(sv)), &sg[0][0]);
-        set(a, b, kUnknown, &spt[0][0]);
+        set(a, b, static_cast<int8_t>(to_int(sv)), sg);
+        return std::pair{a, b};
+    };
+    for (int j = 0; j < 3; ++j) // a sign the previous cell did not need (defensive)
+        for (int l = j + 1; l < 3; ++l)
+            if (sg[loc_of_seed[j]][loc_of_seed[l]] == kUnknown)
+                edge_sign(loc_of_seed[j], loc_of_seed[l]);
+    for (int j = 0; j < 3; ++j) {
+        auto [a, b] = edge_sign(loc_of_seed[j], fourth);
+        set(a, b, kUnknown, spt);
     }
     auto perturbed = [&](int a, int b) {
         if (spt[a][b] == kUnknown) {
@@ -173,41 +191,47 @@ bool Walker::tet_step(int32_t cell, int32_t in_tri, bool in_strict, const RayHit
                     ? c->sp
                     : static_cast<int8_t>(to_int(perturbed_edge_sign(pt(lo), pt(hi), f_, ctx_)));
             if (c) c->sp = v;
-            set(lo, hi, v, &spt[0][0]);
+            set(lo, hi, v, spt);
         }
         return static_cast<Sign>(spt[a][b]);
     };
     bool coplanar = false;
     int exit_local = -1;
-    for (uint32_t k = 0; k < 4; ++k) {
-        const auto tri = static_cast<int32_t>(geom.tri_begin + k);
-        const LocalTri& t = cells.tris[static_cast<std::size_t>(tri)];
-        if (tri == in_tri || t.degenerate) continue;
+    for (int k = 0; k < 4; ++k) {
+        const auto tri = static_cast<int32_t>(L.tri_begin) + k;
+        if (tri == in_tri || (L.degenerate >> k & 1u)) continue;
+        const uint8_t* v = L.v[k];
         Sign s3[3];
-        for (int q = 0; q < 3; ++q) s3[q] = static_cast<Sign>(sg[t.v[q]][t.v[(q + 1) % 3]]);
+        for (int q = 0; q < 3; ++q) s3[q] = static_cast<Sign>(sg[v[q]][v[(q + 1) % 3]]);
         TriClass cl = classify_crossing(s3, f_.perspective,
-                                        [&](int q) { return perturbed(t.v[q], t.v[(q + 1) % 3]); });
+                                        [&](int q) { return perturbed(v[q], v[(q + 1) % 3]); });
         coplanar = coplanar || cl.coplanar;
         if (!cl.crossed || cl.sigma != Sign::positive || cl.at_eye || cl.star) continue;
         if (e.tri >= 0 &&
             g_.compare(tri, Sign::positive, e.tri, Sign::positive, f_, ctx_) != Sign::negative)
             continue;
-        e.tri = tri, e.strict = cl.strict, exit_local = static_cast<int>(k);
+        e.tri = tri, e.strict = cl.strict, exit_local = k;
         if (cl.strict) break;
     }
     if (coplanar) ++cc_.coplanar;
     if (e.tri < 0) return false;
-    const LocalTri& x = cells.tris[static_cast<std::size_t>(e.tri)];
-    (void)exit_local;
-    for (int j = 0; j < 3; ++j) e.seed.id[j] = id(x.v[j]), e.seed.vr[j] = vr[x.v[j]];
+    const uint8_t* x = L.v[exit_local];
+    for (int j = 0; j < 3; ++j) e.seed.id[j] = id(x[j]), e.seed.vr[j] = vr[x[j]];
     for (int j = 0; j < 3; ++j)
         for (int l = j + 1; l < 3; ++l) {
-            int a = x.v[j], b = x.v[l];
+            int a = x[j], b = x[l];
             if (id(a) > id(b)) std::swap(a, b);
             const int pr = FaceSeed::pair(j, l);
             e.seed.s0[pr] = sg[a][b], e.seed.sp[pr] = spt[a][b];
         }
-    emit(cell, in_tri, in_strict, hin, e);
+    e.next = L.next[exit_local];
+    // The exit's hit in canonical (ascending id) vertex order, as EndGeometry::plane_hit.
+    int32_t c3[3] = {id(x[0]), id(x[1]), id(x[2])};
+    std::sort(c3, c3 + 3);
+    const WalkVertex* w3[3];
+    for (int j = 0; j < 3; ++j) w3[j] = &links_->vertices[static_cast<std::size_t>(c3[j])];
+    e.hit = ray_triangle_hit(f_.ray, w3[0]->p, w3[1]->p, w3[2]->p, w3[0]->s, w3[1]->s, w3[2]->s);
+    emit_with_hit(cell, in_tri, in_strict, hin, e);
     return true;
 }
 
@@ -248,24 +272,34 @@ int32_t Walker::from(int32_t tri, bool strict, const RayHit* carried) {
     RayHit hin = entry_hit(tri, carried);
     Exit e[2];
     const FaceSeed* seed = nullptr;
+    int32_t cell = cells.tri_cell[static_cast<std::size_t>(tri)];
     for (std::size_t step = 0; step < max_steps_; ++step) {
-        const int32_t cell = cells.tri_cell[static_cast<std::size_t>(tri)];
         Exit& x = e[step & 1];
-        x.tri = -1, x.strict = true;
+        x.tri = -1, x.strict = true, x.next = kViaTwin;
         ++wc_.steps;
-        const CellGeom& geom = cells.cells[static_cast<std::size_t>(cell)];
         bool ok;
-        if (force_general_ || !geom.convex)
-            ok = general_step(cell, tri, seed, x);
-        else if (seed && geom.ntri == 4)
+        if (links_ && seed && !force_general_ &&
+            links_->cells[static_cast<std::size_t>(cell)].walkable) {
             ok = tet_step(cell, tri, strict, hin, *seed, x);
-        else
-            ok = convex_step(cell, tri, strict, hin, seed, x);
+        } else {
+            const CellGeom& geom = cells.cells[static_cast<std::size_t>(cell)];
+            if (force_general_ || !geom.convex)
+                ok = general_step(cell, tri, seed, x);
+            else
+                ok = convex_step(cell, tri, strict, hin, seed, x);
+        }
         if (!ok) return -1;
-        const int32_t next = cells.twin[static_cast<std::size_t>(x.tri)];
-        if (next < 0) return x.tri;
         // The same triangle: the same exact signs, values and hit in the next cell.
-        tri = next, strict = x.strict, hin = x.hit, seed = &x.seed;
+        if (x.next >= 0) {
+            cell = x.next >> 2, tri = links_->tri_of(x.next);
+        } else {
+            const int32_t next = x.next == kViaTwin ? cells.twin[static_cast<std::size_t>(x.tri)]
+                                 : x.next == TetLink::kExterior ? -1
+                                                                : TetLink::kOther - x.next;
+            if (next < 0) return x.tri;
+            tri = next, cell = cells.tri_cell[static_cast<std::size_t>(tri)];
+        }
+        strict = x.strict, hin = x.hit, seed = &x.seed;
     }
     return -1;
 }

@@ -130,3 +130,42 @@ TEST(Oracle, EmptyMeshGivesEmptyLists) {
     EXPECT_TRUE(lists.segments.empty());
     EXPECT_EQ(lists.stats.rays, 16u);
 }
+
+// The walk steps tetrahedra from their one-line records (oracle/tet_links.h) and any other cell
+// from CellTable: a ray through tet -> pyramid -> tet -> tet crosses both kinds of hand-over (a
+// tetrahedron's record naming a non-tetrahedron neighbour, a pyramid handing its exit to a
+// tetrahedron). The lists agree with the brute force and, value for value, with the candidate
+// test that does not walk.
+TEST(Oracle, WalkBetweenTetrahedraAndAPyramidAgreesWithTheCandidateTest) {
+    Mesh m = mesh_of({{0, 0, 0},     // 0: the pyramid's base square, z = 0
+                      {1, 0, 0},     // 1
+                      {1, 1, 0},     // 2
+                      {0, 1, 0},     // 3
+                      {0.5, 0.5, 1}, // 4: its apex
+                      {0.5, -1, 0.4},
+                      {0.5, 2, 0.4},
+                      {0.6, 2.8, 0.9}});
+    m.add_cell(CellType::pyramid, {0, 1, 2, 3, 4});
+    m.add_cell(CellType::tetra, {0, 1, 4, 5}); // on the side y = 0
+    m.add_cell(CellType::tetra, {3, 2, 4, 6}); // on the side y = 1
+    m.add_cell(CellType::tetra, {2, 4, 6, 7}); // behind that one
+    for (const View& v : {ortho_view({0.5, -3, 0.3}, {0.5, 0, 0.3}, 13, 11, 1.2),
+                          perspective_view({0.45, -4, 0.5}, {0.5, 1, 0.4}, 15, 12, 25),
+                          ortho_view({0.55, 5, 0.45}, {0.55, 0, 0.45}, 12, 9, 1.3)}) {
+        Traced walked = trace_and_compare(m, v, {}, 1);
+        OracleOptions no_walk;
+        no_walk.walk = false;
+        Traced tested = trace_and_compare(m, v, no_walk, 1);
+        EXPECT_GT(walked.lists.stats.walk_steps, walked.lists.stats.rays / 4);
+        EXPECT_EQ(walked.lists.stats.walk_fallbacks, 0u);
+        ASSERT_EQ(walked.lists.offsets, tested.lists.offsets);
+        for (std::size_t k = 0; k < walked.lists.segments.size(); ++k) {
+            const CellSegment &a = walked.lists.segments[k], &b = tested.lists.segments[k];
+            EXPECT_EQ(a.cell, b.cell);
+            EXPECT_EQ(a.t_in, b.t_in);
+            EXPECT_EQ(a.t_out, b.t_out);
+            EXPECT_EQ(a.s_in, b.s_in);
+            EXPECT_EQ(a.s_out, b.s_out);
+        }
+    }
+}
