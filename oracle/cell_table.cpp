@@ -34,21 +34,13 @@ bool zero_area(const Vec3& a, const Vec3& b, const Vec3& c, ExactContext& ctx) {
            orient_dir(a, b, c, {0, 0, 1}, ctx) == Sign::zero;
 }
 
-// The geometric id of a cell triangle: its interior triangle index, or interior count plus its
+// The geometric id of the cell's triangle q of Topology::cell_triangles (its links' interior
+// triangles, then its exterior ones): its interior triangle index, or interior count plus its
 // exterior triangle index.
-int32_t geometric_id(const Topology& topo, std::size_t c, const std::array<int32_t, 3>& tri) {
-    auto key = sorted3(tri);
-    for (const CellLink* l = topo.links_begin(c); l != topo.links_end(c); ++l) {
-        const InteriorTri& t = topo.interior_tris()[static_cast<std::size_t>(l->tri())];
-        if (sorted3({t.v[0], t.v[1], t.v[2]}) == key) return l->tri();
-    }
-    auto ninterior = static_cast<int32_t>(topo.interior_tris().size());
-    for (const int32_t* e = topo.exterior_begin(c); e != topo.exterior_end(c); ++e) {
-        const ExteriorTri& t = topo.exterior_tris()[static_cast<std::size_t>(*e)];
-        if (sorted3({t.v[0], t.v[1], t.v[2]}) == key) return ninterior + *e;
-    }
-    VO_CHECK_MSG(false, "cell triangle not found among the topology's triangles");
-    return -1;
+int32_t geometric_id(const Topology& topo, std::size_t c, std::size_t q) {
+    const std::size_t nl = topo.link_count(c);
+    if (q < nl) return topo.links_begin(c)[q].tri();
+    return static_cast<int32_t>(topo.interior_tris().size()) + topo.exterior_begin(c)[q - nl];
 }
 
 // Adds (or finds) the cell edge between local vertices a and b; returns its index within the
@@ -87,6 +79,8 @@ CellTable::CellTable(const Mesh& m, const Topology& topo) {
     VO_CHECK(topo.num_cells() == m.num_cells());
     ExactContext ctx;
     cells.resize(m.num_cells());
+    const std::size_t expect = 2 * topo.interior_tris().size() + topo.exterior_tris().size();
+    tris.reserve(expect), tri_cell.reserve(expect), tri_geo.reserve(expect);
     std::vector<std::array<int32_t, 3>> ctris;
     for (std::size_t c = 0; c < m.num_cells(); ++c) {
         CellGeom& g = cells[c];
@@ -98,7 +92,9 @@ CellTable::CellTable(const Mesh& m, const Topology& topo) {
             throw ResourceError("oracle: more than " + std::to_string(kMaxTriangles) +
                                 " cell triangles");
         auto ids = m.cell(c);
-        for (const auto& t : ctris) {
+        const bool tet = m.cell_types[c] == CellType::tetra;
+        for (std::size_t q = 0; q < ctris.size(); ++q) {
+            const auto& t = ctris[q];
             LocalTri lt{};
             for (int k = 0; k < 3; ++k) lt.v[k] = local_index(ids, t[static_cast<std::size_t>(k)]);
             for (int k = 0; k < 3; ++k) {
@@ -106,13 +102,14 @@ CellTable::CellTable(const Mesh& m, const Topology& topo) {
                 lt.e[k] = cell_edge(edges, g.edge_begin, ids, lt.v[k], lt.v[(k + 1) % 3], flipped);
                 if (flipped) lt.flip = static_cast<uint8_t>(lt.flip | (1u << k));
             }
+            // A tetrahedron of non-zero volume (exact, Topology) has no face of zero area.
             const auto& p = m.points;
-            lt.degenerate =
-                zero_area(p[static_cast<std::size_t>(t[0])], p[static_cast<std::size_t>(t[1])],
-                          p[static_cast<std::size_t>(t[2])], ctx);
+            lt.degenerate = !tet && zero_area(p[static_cast<std::size_t>(t[0])],
+                                              p[static_cast<std::size_t>(t[1])],
+                                              p[static_cast<std::size_t>(t[2])], ctx);
             tris.push_back(lt);
             tri_cell.push_back(static_cast<int32_t>(c));
-            tri_geo.push_back(geometric_id(topo, c, t));
+            tri_geo.push_back(geometric_id(topo, c, q));
         }
         g.ntri = static_cast<uint8_t>(ctris.size());
         g.nedge = static_cast<uint8_t>(edges.size() - g.edge_begin);

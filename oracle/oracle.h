@@ -204,7 +204,7 @@ class Oracle {
     OracleStats run(const Camera& camera, unsigned threads, const RowSink& sink) const;
 
     std::unique_ptr<CellTable> cells_;
-    std::unique_ptr<oracle_detail::TetLinks> links_; // the walk's tetrahedra (options_.walk)
+    std::unique_ptr<oracle_detail::TetLinks> links_;      // the walk's tetrahedra (options_.walk)
     mutable std::unique_ptr<EmbreeScene> exterior_scene_; // exterior triangles, on first use
     mutable std::unique_ptr<EmbreeScene> scene_;          // cell boxes, on first use
     mutable std::once_flag cell_scene_once_, exterior_scene_once_;

@@ -37,7 +37,8 @@ TetLinks::TetLinks(const Mesh& mesh, const CellTable& table) {
                 r.next[k] = TetLink::kExterior;
                 continue;
             }
-            const auto nc = static_cast<std::size_t>(table.tri_cell[static_cast<std::size_t>(twin)]);
+            const auto nc =
+                static_cast<std::size_t>(table.tri_cell[static_cast<std::size_t>(twin)]);
             r.next[k] = walkable(mesh, table, nc)
                             ? static_cast<int32_t>(nc << 2) |
                                   (twin - static_cast<int32_t>(table.cells[nc].tri_begin))

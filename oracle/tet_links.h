@@ -19,7 +19,7 @@ struct alignas(64) TetLink {
     // neighbouring cell, entered through oracle triangle tri.
     static constexpr int32_t kExterior = -1;
     static constexpr int32_t kOther = -2;
-    int32_t id[4];      // global vertex ids, in the mesh's local order
+    int32_t id[4]; // global vertex ids, in the mesh's local order
     int32_t next[4];
     uint32_t tri_begin; // the cell's first oracle triangle (CellGeom::tri_begin)
     uint8_t v[4][3];    // local triangle k's corners (CellTable::tris[tri_begin + k].v)

@@ -51,8 +51,8 @@ class Walker {
         int32_t tri = -1;
         bool strict = true;
         RayHit hit{};
-        FaceSeed seed;            // for the next cell
-        int32_t next = kViaTwin;  // TetLink::next of the exit, or kViaTwin: CellTable::twin
+        FaceSeed seed;           // for the next cell
+        int32_t next = kViaTwin; // TetLink::next of the exit, or kViaTwin: CellTable::twin
     };
     static constexpr int32_t kViaTwin = INT32_MIN;
     bool convex_step(int32_t cell, int32_t in_tri, bool in_strict, const RayHit& hin,
@@ -134,7 +134,8 @@ bool Walker::tet_step(int32_t cell, int32_t in_tri, bool in_strict, const RayHit
     // The walk is a chain of dependent loads, one cell record a step: fetch the records the ray
     // may go on to while this cell's signs are computed.
     for (int k = 0; k < 4; ++k)
-        if (L.next[k] >= 0) __builtin_prefetch(&links_->cells[static_cast<std::size_t>(L.next[k] >> 2)]);
+        if (L.next[k] >= 0)
+            __builtin_prefetch(&links_->cells[static_cast<std::size_t>(L.next[k] >> 2)]);
     const auto vert = [&](int k) -> const WalkVertex& {
         return links_->vertices[static_cast<std::size_t>(L.id[k])];
     };
@@ -155,7 +156,7 @@ bool Walker::tet_step(int32_t cell, int32_t in_tri, bool in_strict, const RayHit
     // s[a][b]: the sign of det(p_a, p_b, d) oriented a -> b (local vertex indices); sp likewise
     // for the perturbed sign, computed only where s is zero.
     int8_t sg[4][4], spt[4][4];
-    auto set = [&](int a, int b, int8_t stored, int8_t (&table)[4][4]) { // smaller id first
+    auto set = [&](int a, int b, int8_t stored, int8_t(&table)[4][4]) { // smaller id first
         int8_t v = id(a) < id(b) ? stored : static_cast<int8_t>(-stored);
         if (stored == kUnknown) v = kUnknown;
         table[a][b] = v;
