@@ -9,7 +9,10 @@ namespace {
 
 bool walkable(const Mesh& mesh, const CellTable& t, std::size_t c) {
     const CellGeom& g = t.cells[c];
-    return g.convex && g.ntri == 4 && mesh.cell(c).size() == 4;
+    if (!g.convex || g.ntri != 4 || mesh.cell(c).size() != 4) return false;
+    for (uint32_t k = 0; k < 4; ++k)
+        if (t.tris[g.tri_begin + k].degenerate) return false;
+    return true;
 }
 
 } // namespace
@@ -30,19 +33,21 @@ TetLinks::TetLinks(const Mesh& mesh, const CellTable& table) {
         for (int k = 0; k < 4; ++k) {
             const std::size_t tri = g.tri_begin + static_cast<uint32_t>(k);
             const LocalTri& lt = table.tris[tri];
-            for (int q = 0; q < 3; ++q) r.v[k][q] = lt.v[q];
-            if (lt.degenerate) r.degenerate = static_cast<uint8_t>(r.degenerate | (1u << k));
+            r.corners[k] = static_cast<uint8_t>(lt.v[0] | lt.v[1] << 2 | lt.v[2] << 4);
+            r.next[k] = TetLink::kExterior, r.across[k] = -1;
             const int32_t twin = table.twin[tri];
-            if (twin < 0) {
-                r.next[k] = TetLink::kExterior;
-                continue;
-            }
+            if (twin < 0) continue;
             const auto nc =
                 static_cast<std::size_t>(table.tri_cell[static_cast<std::size_t>(twin)]);
-            r.next[k] = walkable(mesh, table, nc)
-                            ? static_cast<int32_t>(nc << 2) |
-                                  (twin - static_cast<int32_t>(table.cells[nc].tri_begin))
-                            : TetLink::kOther - twin;
+            if (!walkable(mesh, table, nc)) {
+                r.next[k] = TetLink::kOther - twin;
+                continue;
+            }
+            const auto k2 = static_cast<uint32_t>(twin) - table.cells[nc].tri_begin;
+            r.next[k] = static_cast<int32_t>(nc << 2 | k2);
+            const LocalTri& shared = table.tris[static_cast<std::size_t>(twin)];
+            const int off = 6 - shared.v[0] - shared.v[1] - shared.v[2]; // local ids sum to 6
+            r.across[k] = mesh.cell(nc)[static_cast<std::size_t>(off)];
         }
     }
     vertices.resize(mesh.points.size());

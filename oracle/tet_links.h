@@ -21,10 +21,13 @@ struct alignas(64) TetLink {
     static constexpr int32_t kOther = -2;
     int32_t id[4]; // global vertex ids, in the mesh's local order
     int32_t next[4];
+    int32_t across[4];  // where next[k] >= 0: that tetrahedron's vertex off the shared triangle
     uint32_t tri_begin; // the cell's first oracle triangle (CellGeom::tri_begin)
-    uint8_t v[4][3];    // local triangle k's corners (CellTable::tris[tri_begin + k].v)
-    uint8_t walkable;   // a convex cell of four vertices and four triangles
-    uint8_t degenerate; // bit k: local triangle k has zero area (exact, CellTable)
+    uint8_t
+        corners[4];   // local triangle k's corners (CellTable::tris[tri_begin + k].v), 2 bits each
+    uint8_t walkable; // a convex cell of four vertices and four triangles, none of zero area
+
+    int corner(int k, int q) const { return corners[k] >> (2 * q) & 3; }
 };
 static_assert(sizeof(TetLink) == 64);
 

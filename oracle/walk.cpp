@@ -131,11 +131,13 @@ void Walker::emit_with_hit(int32_t cell, int32_t in_tri, bool in_strict, const R
 bool Walker::tet_step(int32_t cell, int32_t in_tri, bool in_strict, const RayHit& hin,
                       const FaceSeed& seed, Exit& e) {
     const TetLink& L = links_->cells[static_cast<std::size_t>(cell)];
-    // The walk is a chain of dependent loads, one cell record a step: fetch the records the ray
-    // may go on to while this cell's signs are computed.
+    // The walk is a chain of dependent loads (a cell's record, then its new vertex): fetch the
+    // records the ray may go on to, and their new vertices, while this cell's signs are computed.
     for (int k = 0; k < 4; ++k)
-        if (L.next[k] >= 0)
+        if (L.next[k] >= 0) {
             __builtin_prefetch(&links_->cells[static_cast<std::size_t>(L.next[k] >> 2)]);
+            __builtin_prefetch(&links_->vertices[static_cast<std::size_t>(L.across[k])]);
+        }
     const auto vert = [&](int k) -> const WalkVertex& {
         return links_->vertices[static_cast<std::size_t>(L.id[k])];
     };
@@ -200,8 +202,8 @@ bool Walker::tet_step(int32_t cell, int32_t in_tri, bool in_strict, const RayHit
     int exit_local = -1;
     for (int k = 0; k < 4; ++k) {
         const auto tri = static_cast<int32_t>(L.tri_begin) + k;
-        if (tri == in_tri || (L.degenerate >> k & 1u)) continue;
-        const uint8_t* v = L.v[k];
+        if (tri == in_tri) continue;
+        const int v[3] = {L.corner(k, 0), L.corner(k, 1), L.corner(k, 2)};
         Sign s3[3];
         for (int q = 0; q < 3; ++q) s3[q] = static_cast<Sign>(sg[v[q]][v[(q + 1) % 3]]);
         TriClass cl = classify_crossing(s3, f_.perspective,
@@ -216,7 +218,7 @@ bool Walker::tet_step(int32_t cell, int32_t in_tri, bool in_strict, const RayHit
     }
     if (coplanar) ++cc_.coplanar;
     if (e.tri < 0) return false;
-    const uint8_t* x = L.v[exit_local];
+    const int x[3] = {L.corner(exit_local, 0), L.corner(exit_local, 1), L.corner(exit_local, 2)};
     for (int j = 0; j < 3; ++j) e.seed.id[j] = id(x[j]), e.seed.vr[j] = vr[x[j]];
     for (int j = 0; j < 3; ++j)
         for (int l = j + 1; l < 3; ++l) {
