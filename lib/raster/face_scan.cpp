@@ -39,17 +39,18 @@ double affine_max(const PixelGrid& g, double a, double b, double c) {
 } // namespace
 
 void FaceScan::setup(const PixelGrid& grid, const Vec3& a, const Vec3& b, const Vec3& c,
-                     Sign facing) {
+                     Sign facing, bool keys) {
     grid_ = &grid;
     v_[0] = a, v_[1] = b, v_[2] = c;
     facing_ = facing;
     sigma_ = facing == Sign::positive ? -1.0 : 1.0;
     perspective_ = grid.perspective();
     owns_tie_[0] = owns_tie_[1] = owns_tie_[2] = -1;
+    key_err_ = kInf;
     if (perspective_)
-        setup_perspective();
+        setup_perspective(keys);
     else
-        setup_orthographic();
+        setup_orthographic(keys);
 }
 
 // Perspective, edge (p, q): sigma E = sigma G.d, G = (p - e) x (q - e), d = v(i, j) the pixel
@@ -71,7 +72,7 @@ void FaceScan::setup(const PixelGrid& grid, const Vec3& a, const Vec3& b, const 
 // magnitudes of the rounded factors) and key~ = fl(S~ fl(-1 / n~)) for key = -S / n = -1 / t:
 //   |key - key~| <= eS / (n~ - en) + Smax en / ((n~ - en) n~) + gamma2 Smax / n~,
 // with 1 / (n~ - en) <= (1 / n~)(1 + 2 en / n~) for n~ > 2 en; infinite otherwise.
-void FaceScan::setup_perspective() {
+void FaceScan::setup_perspective(bool keys) {
     const PixelModel& m = grid_->model();
     const Vec3& eye = grid_->camera().eye();
     const Vec3 w = gamma(8) * m.extent + m.deviation + gamma(5) * (m.extent + m.deviation);
@@ -98,6 +99,9 @@ void FaceScan::setup_perspective() {
         sum_err += e.err;
         smax += (std::fabs(e.a) + wi * std::fabs(e.b)) + hj * std::fabs(e.c);
     }
+    if (!ok || !std::isfinite(sum_err + smax)) // also NaN: every decision exact
+        for (Edge& e : e_) e.err = kInf;
+    if (!keys) return;
     smax *= 1.0 + gamma(8);
     const Vec3 B = swap ? v_[2] - v_[0] : v_[1] - v_[0], C = swap ? v_[1] - v_[0] : v_[2] - v_[0];
     const double n1 = B.y * C.z, n2 = B.z * C.y, n3 = B.z * C.x, n4 = B.x * C.z, n5 = B.x * C.y,
@@ -111,10 +115,7 @@ void FaceScan::setup_perspective() {
     const double es = sum_err + gamma(2) * smax;
     key_err_ =
         round_up((es + smax * en * inv) * (inv * (1.0 + 2.0 * en * inv)) + gamma(2) * smax * inv);
-    if (!ok || !std::isfinite(sum_err + smax)) { // also NaN: every decision exact
-        for (Edge& e : e_) e.err = kInf;
-        key_err_ = kInf;
-    }
+    if (!ok || !std::isfinite(sum_err + smax)) key_err_ = kInf;
     if (!(num > 2.0 * en) || !std::isfinite(key_err_)) key_err_ = kInf;
 }
 
@@ -126,7 +127,7 @@ void FaceScan::setup_perspective() {
 // has its numerator L evaluated the same way (N~ with 4 roundings: gamma6 for its Nabs term);
 // with den~ = fl(N~.f) within eD (7 roundings) and key~ = fl(L~ fl(1 / den~)):
 //   |key - key~| <= (eL + Lmax eD / |den~|) / (|den~| - eD) + gamma2 Lmax / |den~|.
-void FaceScan::setup_orthographic() {
+void FaceScan::setup_orthographic(bool keys) {
     const PixelModel& m = grid_->model();
     const Vec3& f = grid_->camera().forward();
     auto affine = [&](const Vec3& g, const Vec3& gabs, const Vec3& p, double sign, int k_abs,
@@ -147,6 +148,7 @@ void FaceScan::setup_orthographic() {
         e.err = affine(g, monomials(Q, f), p, sigma_, 5, e.a, e.b, e.c);
         if (!in_range(Q, f)) e.err = kInf;
     }
+    if (!keys) return;
     const Vec3 B = v_[1] - v_[0], C = v_[2] - v_[0];
     const Vec3 n = cross(B, C), nabs = monomials(B, C);
     const double el = affine(n, nabs, v_[0], 1.0, 6, key_a_, key_b_, key_c_);
@@ -161,11 +163,13 @@ void FaceScan::setup_orthographic() {
 }
 
 // The exact sign of edge k at pixel (i, j) on the pixel's own ray (as TriangleScan decides it).
-bool FaceScan::inside_uncertain(int k, int i, int j, double value, ExactContext& ctx) const {
+bool FaceScan::inside_uncertain(int k, int i, int j, double value, ExactContext& ctx,
+                                bool& tie) const {
     const Vec3 &p = v_[k], &q = v_[(k + 1) % 3];
     Sign s = pixel_edge_sign(*grid_, p, q, sigma_, i, j, value, e_[k].err,
                              "A-buffer edge function ray_side(p, q, o, d) times -facing", ctx);
     if (s != Sign::zero) return s == Sign::positive;
+    tie = true;
     if (owns_tie_[k] < 0) owns_tie_[k] = edge_owns_tie(grid_->camera(), p, q, facing_, ctx) ? 1 : 0;
     return owns_tie_[k] != 0;
 }

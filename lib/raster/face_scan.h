@@ -27,12 +27,20 @@ class FaceScan {
   public:
     // Approximate set-up with derived bounds: triangle (a, b, c) with its exact facing (not
     // zero). Inputs far outside the filters' range give infinite bounds (every decision exact).
-    void setup(const PixelGrid& grid, const Vec3& a, const Vec3& b, const Vec3& c, Sign facing);
+    // Without `keys` only the edge functions are set up (scan_strict; key_error() is +inf).
+    void setup(const PixelGrid& grid, const Vec3& a, const Vec3& b, const Vec3& c, Sign facing,
+               bool keys = true);
 
     // Filtered exact: calls fn(i, j, key) for every pixel centre of `rect` (inside the image)
     // that the triangle covers, row by row. The same pixels as TriangleScan::scan.
     template <typename Fn>
     void scan(const PixelRect& rect, ExactContext& ctx, Fn&& fn) const;
+
+    // Filtered exact: calls fn(i, j, strict) for the same pixels as scan, strict when no edge
+    // function of the pixel was exactly zero (TriangleScan::scan_strict's decision), without
+    // depth keys: the renderer's scan of a cell's triangles.
+    template <typename Fn>
+    void scan_strict(const PixelRect& rect, ExactContext& ctx, Fn&& fn) const;
 
     // |key - exact key| <= key_error() for every pixel scan reports (+inf: unknown).
     double key_error() const { return key_err_; }
@@ -43,11 +51,14 @@ class FaceScan {
         double a, b, c; // sigma E_k ~ a + j c + i b
         double err;     // bound on the error of that evaluation over the image
     };
-    void setup_perspective();
-    void setup_orthographic();
-    // The exact decision for edge k at pixel (i, j), given its approximate value.
-    bool inside_uncertain(int k, int i, int j, double value, ExactContext& ctx) const;
-    template <bool Perspective, typename Fn>
+    void setup_perspective(bool keys);
+    void setup_orthographic(bool keys);
+    // The exact decision for edge k at pixel (i, j), given its approximate value; `tie` is set
+    // when the exact sign is zero (the top-left rule decided).
+    bool inside_uncertain(int k, int i, int j, double value, ExactContext& ctx, bool& tie) const;
+    // What scan_rows hands to fn: the depth key (scan) or the strictness (scan_strict).
+    enum class Report { key, strict };
+    template <bool Perspective, Report R, typename Fn>
     void scan_rows(const PixelRect& rect, ExactContext& ctx, Fn& fn) const;
 
     const PixelGrid* grid_ = nullptr;
@@ -67,15 +78,20 @@ class FaceScan {
 template <typename Fn>
 void FaceScan::scan(const PixelRect& rect, ExactContext& ctx, Fn&& fn) const {
     if (perspective_)
-        scan_rows<true>(rect, ctx, fn);
+        scan_rows<true, Report::key>(rect, ctx, fn);
     else
-        scan_rows<false>(rect, ctx, fn);
+        scan_rows<false, Report::key>(rect, ctx, fn);
+}
+
+template <typename Fn>
+void FaceScan::scan_strict(const PixelRect& rect, ExactContext& ctx, Fn&& fn) const {
+    scan_rows<false, Report::strict>(rect, ctx, fn); // no key: the projection does not matter
 }
 
 // Each computed edge value fl(r_k + fl(i b_k)) is monotone in i, so the pixels of a row that
 // are not certainly outside form one run: the row ends at the first certainly outside pixel
 // after it.
-template <bool Perspective, typename Fn>
+template <bool Perspective, FaceScan::Report R, typename Fn>
 void FaceScan::scan_rows(const PixelRect& rect, ExactContext& ctx, Fn& fn) const {
     const double a0 = e_[0].a, a1 = e_[1].a, a2 = e_[2].a;
     const double b0 = e_[0].b, b1 = e_[1].b, b2 = e_[2].b;
@@ -93,6 +109,7 @@ void FaceScan::scan_rows(const PixelRect& rect, ExactContext& ctx, Fn& fn) const
         double id = rect.x0;
         for (int i = rect.x0; i <= rect.x1; ++i, id += 1.0) {
             const double v0 = r0 + id * b0, v1 = r1 + id * b1, v2 = r2 + id * b2;
+            bool strict = true;
             if (!(v0 > t0 && v1 > t1 && v2 > t2)) {
                 if (v0 < -t0 || v1 < -t1 || v2 < -t2) {
                     if (entered) break;
@@ -102,12 +119,18 @@ void FaceScan::scan_rows(const PixelRect& rect, ExactContext& ctx, Fn& fn) const
                 const double v[3] = {v0, v1, v2};
                 const double t[3] = {t0, t1, t2};
                 bool in = true;
-                for (int k = 0; k < 3 && in; ++k)
-                    if (!(v[k] > t[k])) in = inside_uncertain(k, i, j, v[k], ctx);
+                for (int k = 0; k < 3 && in; ++k) {
+                    bool tie = false;
+                    if (!(v[k] > t[k])) in = inside_uncertain(k, i, j, v[k], ctx, tie);
+                    strict = strict && !tie;
+                }
                 if (!in) continue;
             }
             entered = true;
-            fn(i, j, Perspective ? ((v0 + v1) + v2) * ks : (rk + id * kb) * ks);
+            if constexpr (R == Report::strict)
+                fn(i, j, strict);
+            else
+                fn(i, j, Perspective ? ((v0 + v1) + v2) * ks : (rk + id * kb) * ks);
         }
     }
 }

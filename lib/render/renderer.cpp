@@ -7,6 +7,7 @@
 #include "predicates/error_bounds.h"
 #include "predicates/exact.h"
 #include "raster/coverage.h"
+#include "raster/face_scan.h"
 #include "raster/line_crossing.h"
 #include "raster/plane_hits.h"
 #include "raster/ray_hit.h"
@@ -116,6 +117,19 @@ class BandRenderer {
         return h;
     }
     RayHit hit(const CellTri& t, int i, int j) const { return hitter(t)(i, j); }
+    // Filtered exact: fn(i, j, strict) for the pixel centres of `rect` that triangle t covers
+    // (the same pixels and strictness either way). Within a cell's exact rectangle FaceScan's
+    // set-up of a few dozen operations; otherwise TriangleScan clips the rectangle first.
+    template <typename Fn>
+    void scan_triangle(const CellTri& t, const PixelRect& rect, bool exact_rect, Fn&& fn) {
+        if (exact_rect) {
+            face_.setup(grid_, t.v[0], t.v[1], t.v[2], t.facing, false);
+            face_.scan_strict(rect, ctx_, fn);
+        } else if (scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, nullptr, ctx_,
+                               false)) {
+            scan_.scan_strict(ctx_, fn);
+        }
+    }
     void gather(int32_t cell);
     void segment(int32_t cell, int i, int j, double t_in, double s_in, double t_out, double s_out);
     void eye_segments(int32_t cell, const std::vector<std::pair<int, int>>& exits);
@@ -144,6 +158,7 @@ class BandRenderer {
     std::vector<CellTri> tris_;
     std::vector<std::pair<int, int>> exits_;
     TriangleScan scan_;
+    FaceScan face_;
 };
 
 CellTri make_tri(const Vec3* p, const int32_t ids[3], Sign facing) {
@@ -327,16 +342,13 @@ void BandRenderer::draw(int32_t cell) {
     gather(cell);
     bool any_front = false;
     for (const CellTri& t : tris_) any_front = any_front || t.facing == Sign::positive;
-    const PixelRect* hint = exact_rect ? &rect : nullptr;
     // Exits first (back-facing triangles), then entries (front-facing) pair with them.
     exits_.clear();
     for (std::size_t k = 0; k < tris_.size(); ++k) {
         const CellTri& t = tris_[k];
-        if (t.facing != Sign::negative ||
-            !scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, hint, ctx_, false))
-            continue;
+        if (t.facing != Sign::negative) continue;
         TriHitter th = hitter(t);
-        scan_.scan_strict(ctx_, [&](int i, int j, bool strict) {
+        scan_triangle(t, rect, exact_rect, [&](int i, int j, bool strict) {
             RayHit h = th(i, j);
             std::size_t p = acc_.px(i, j);
             acc_.stamp[p] = cell, acc_.exit_t[p] = h.t, acc_.exit_s[p] = h.s;
@@ -347,11 +359,9 @@ void BandRenderer::draw(int32_t cell) {
     if (exits_.empty()) return;
     if (!any_front && grid_.perspective()) return eye_segments(cell, exits_);
     for (const CellTri& t : tris_) {
-        if (t.facing != Sign::positive ||
-            !scan_.setup(grid_, t.v[0], t.v[1], t.v[2], rect, t.facing, hint, ctx_, false))
-            continue;
+        if (t.facing != Sign::positive) continue;
         TriHitter th = hitter(t);
-        scan_.scan_strict(ctx_, [&](int i, int j, bool strict) {
+        scan_triangle(t, rect, exact_rect, [&](int i, int j, bool strict) {
             std::size_t p = acc_.px(i, j);
             if (acc_.stamp[p] != cell) return void(++stats_.unpaired);
             if (!strictly_ordered(t, strict, p, i, j)) return; // a graze at an edge or a vertex
