@@ -89,6 +89,9 @@ class TriangleScan {
         double h[3];             // E ~ h0 + h1 X + h2 Y over the image plane (bounding only)
     };
 
+    // fn(i, j, val, strict) for every covered pixel of rect(), val its three edge values.
+    template <bool Strict, typename Fn>
+    void scan_rows(ExactContext& ctx, Fn&& fn) const;
     bool setup_edges();
     bool owns_tie(int k, ExactContext& ctx) const;
     bool setup_rect(const PixelRect& clip);
@@ -135,8 +138,10 @@ inline double TriangleScan::row_value(int k, int j) const {
     return grid_->perspective() ? sigma_ * q : -sigma_ * q;
 }
 
-template <typename Fn>
-void TriangleScan::scan(ExactContext& ctx, Fn&& fn) const {
+// The row loop of scan and scan_strict. With Strict, `strict` tells whether no edge function of
+// the pixel was exactly zero; without, it is always true (and the ties are not tracked).
+template <bool Strict, typename Fn>
+void TriangleScan::scan_rows(ExactContext& ctx, Fn&& fn) const {
     const int w = rect_.x1 - rect_.x0 + 1;
     for (int j = rect_.y0; j <= rect_.y1; ++j) {
         const double q0 = row_value(0, j), q1 = row_value(1, j), q2 = row_value(2, j);
@@ -149,43 +154,31 @@ void TriangleScan::scan(ExactContext& ctx, Fn&& fn) const {
             // Certain outside on any edge: skip. Certain inside on all: covered.
             if (val[0] < -b0 || val[1] < -b1 || val[2] < -b2) continue;
             int i = rect_.x0 + x;
-            if (!(val[0] > b0 && val[1] > b1 && val[2] > b2)) {
-                bool in = true;
-                for (int k = 0; k < 3 && in; ++k)
-                    if (!(val[k] > e_[k].bound)) in = inside_uncertain(k, i, j, val[k], ctx);
-                if (!in) continue;
-            }
-            fn(i, j, depth_ ? hit(i, j, val) : PixelHit{0.0, 0.0});
-        }
-    }
-}
-
-template <typename Fn>
-void TriangleScan::scan_strict(ExactContext& ctx, Fn&& fn) const {
-    const int w = rect_.x1 - rect_.x0 + 1;
-    for (int j = rect_.y0; j <= rect_.y1; ++j) {
-        const double q0 = row_value(0, j), q1 = row_value(1, j), q2 = row_value(2, j);
-        const double* p0 = col_val_[0].data();
-        const double* p1 = col_val_[1].data();
-        const double* p2 = col_val_[2].data();
-        const double b0 = e_[0].bound, b1 = e_[1].bound, b2 = e_[2].bound; // +inf: exact
-        for (int x = 0; x < w; ++x) {
-            double val[3] = {p0[x] + q0, p1[x] + q1, p2[x] + q2};
-            if (val[0] < -b0 || val[1] < -b1 || val[2] < -b2) continue;
-            int i = rect_.x0 + x;
             bool strict = true;
             if (!(val[0] > b0 && val[1] > b1 && val[2] > b2)) {
                 bool in = true;
                 for (int k = 0; k < 3 && in; ++k) {
                     bool tie = false;
                     if (!(val[k] > e_[k].bound)) in = inside_uncertain(k, i, j, val[k], ctx, tie);
-                    strict = strict && !tie;
+                    if constexpr (Strict) strict = strict && !tie;
                 }
                 if (!in) continue;
             }
-            fn(i, j, strict);
+            fn(i, j, val, strict);
         }
     }
+}
+
+template <typename Fn>
+void TriangleScan::scan(ExactContext& ctx, Fn&& fn) const {
+    scan_rows<false>(ctx, [&](int i, int j, const double (&val)[3], bool) {
+        fn(i, j, depth_ ? hit(i, j, val) : PixelHit{0.0, 0.0});
+    });
+}
+
+template <typename Fn>
+void TriangleScan::scan_strict(ExactContext& ctx, Fn&& fn) const {
+    scan_rows<true>(ctx, [&](int i, int j, const double (&)[3], bool strict) { fn(i, j, strict); });
 }
 
 } // namespace vo
