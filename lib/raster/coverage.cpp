@@ -1,6 +1,8 @@
 #include "raster/coverage.h"
 
 #include "core/check.h"
+#include "raster/plane_hits.h"
+#include "raster/scan_detail.h"
 
 #include <algorithm>
 #include <limits>
@@ -10,28 +12,14 @@ namespace vo {
 namespace {
 
 using bounds::gamma;
+using scan_detail::in_range;
+using scan_detail::round_up;
 constexpr double kU = bounds::kUnitRoundoff;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// A computed error bound B rounded up generously for its own floating-point evaluation (a few
-// dozen operations, each off by at most u relative).
-double round_up(double b) {
-    return b * (1.0 + 64.0 * kU) + bounds::underflow_slack(3);
-}
 // Decision threshold from an error bound: |E~| > T implies |E~| - u|E~| > B.
 double threshold(double b) {
     return b * (1.0 + 4.0 * kU) / (1.0 - kU);
-}
-
-bool in_range(const Vec3& a, const Vec3& b) {
-    double f = detail::nan_max(detail::max_abs3(a), detail::max_abs3(b));
-    return bounds::factor_in_range(f) || f == 0.0;
-}
-
-Vec3 monomials(const Vec3& a, const Vec3& b) {
-    return {std::fabs(a.y * b.z) + std::fabs(a.z * b.y),
-            std::fabs(a.z * b.x) + std::fabs(a.x * b.z),
-            std::fabs(a.x * b.y) + std::fabs(a.y * b.x)};
 }
 
 struct Pt {
@@ -116,12 +104,12 @@ bool TriangleScan::setup_edges() {
         e.owns_tie = -1;
         if (cam.perspective()) {
             Vec3 A = p - eye, B = q - eye;
-            e.g = cross(A, B), e.gabs = monomials(A, B);
+            e.g = cross(A, B), e.gabs = cross_magnitude(A, B);
             e.h[0] = dot(e.g, f), e.h[1] = dot(e.g, r), e.h[2] = dot(e.g, u);
             e.err = in_range(A, B) ? 0.0 : kInf;
         } else {
             Vec3 B = q - p;
-            e.g = cross(B, f), e.gabs = monomials(B, f);
+            e.g = cross(B, f), e.gabs = cross_magnitude(B, f);
             e.h[0] = dot(e.g, p - eye), e.h[1] = -dot(e.g, r), e.h[2] = -dot(e.g, u);
             e.err = in_range(B, f) ? 0.0 : kInf;
         }
@@ -231,7 +219,7 @@ void TriangleScan::setup_depth() {
     const Vec3& a = v_[0];
     Vec3 B = v_[1] - a, C = v_[2] - a;
     n_ = cross(B, C);
-    Vec3 nabs = monomials(B, C);
+    Vec3 nabs = cross_magnitude(B, C);
     if (cam.perspective()) {
         Vec3 ae = a - cam.eye();
         num_ = sigma_ * dot(n_, ae);

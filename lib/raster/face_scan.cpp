@@ -1,6 +1,8 @@
 #include "raster/face_scan.h"
 
 #include "raster/coverage.h"
+#include "raster/plane_hits.h"
+#include "raster/scan_detail.h"
 
 #include <cmath>
 #include <limits>
@@ -10,25 +12,10 @@ namespace vo {
 namespace {
 
 using bounds::gamma;
+using scan_detail::in_range;
+using scan_detail::round_up;
 constexpr double kU = bounds::kUnitRoundoff;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// A bound B computed in floating point (a few dozen operations), rounded up for its own
-// evaluation, plus the underflow slack of a degree-3 polynomial (error_bounds.h).
-double round_up(double b) {
-    return b * (1.0 + 64.0 * kU) + bounds::underflow_slack(3);
-}
-
-bool in_range(const Vec3& a, const Vec3& b) {
-    double f = detail::nan_max(detail::max_abs3(a), detail::max_abs3(b));
-    return bounds::factor_in_range(f) || f == 0.0;
-}
-
-Vec3 monomials(const Vec3& a, const Vec3& b) {
-    return {std::fabs(a.y * b.z) + std::fabs(a.z * b.y),
-            std::fabs(a.z * b.x) + std::fabs(a.x * b.z),
-            std::fabs(a.x * b.y) + std::fabs(a.y * b.x)};
-}
 
 // |a| + (w - 1) |b| + (h - 1) |c|: the largest magnitude of the affine terms over the image.
 double affine_max(const PixelGrid& g, double a, double b, double c) {
@@ -144,11 +131,11 @@ void FaceScan::setup_orthographic() {
         Vec3 Q = v_[(k + 1) % 3] - p;
         Vec3 g = cross(Q, f);
         Edge& e = e_[k];
-        e.err = affine(g, monomials(Q, f), p, sigma_, 5, e.a, e.b, e.c);
+        e.err = affine(g, cross_magnitude(Q, f), p, sigma_, 5, e.a, e.b, e.c);
         if (!in_range(Q, f)) e.err = kInf;
     }
     const Vec3 B = v_[1] - v_[0], C = v_[2] - v_[0];
-    const Vec3 n = cross(B, C), nabs = monomials(B, C);
+    const Vec3 n = cross(B, C), nabs = cross_magnitude(B, C);
     const double el = affine(n, nabs, v_[0], 1.0, 6, key_a_, key_b_, key_c_);
     const double lmax = affine_max(*grid_, key_a_, key_b_, key_c_) * (1.0 + gamma(8));
     const double den = dot(n, f), ed = round_up(gamma(7) * dot(nabs, abs(f)));
