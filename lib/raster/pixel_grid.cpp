@@ -89,12 +89,8 @@ PixelRect projected_rect(const Camera& cam, const Vec3* pts, int n, bool& exact)
           std::fabs(x1) < 1e8 && std::fabs(y1) < 1e8))
         return screen;
     // Pixel i's centre is at i + 0.5: centres in [x0, x1] are i in [x0 - 0.5, x1 - 0.5].
-    auto lo = [](double v) {
-        return static_cast<int>(std::ceil(v - 0.5 - 1e-6 * (1 + std::fabs(v))));
-    };
-    auto hi = [](double v) {
-        return static_cast<int>(std::floor(v - 0.5 + 1e-6 * (1 + std::fabs(v))));
-    };
+    auto lo = [](double v) { return static_cast<int>(centre_lo(v)); };
+    auto hi = [](double v) { return static_cast<int>(centre_hi(v)); };
     exact = true;
     return PixelRect{lo(x0), lo(y0), hi(x1), hi(y1)}.intersect(screen);
 }

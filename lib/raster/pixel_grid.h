@@ -6,6 +6,7 @@
 #include "core/vec.h"
 #include "view/view.h"
 
+#include <cmath>
 #include <vector>
 
 namespace vo {
@@ -36,6 +37,16 @@ struct PixelRect {
 // it is the whole screen with `exact` false (clip in the image plane instead); empty when
 // all lie safely behind the eye. Approximate, conservative.
 PixelRect projected_rect(const Camera& cam, const Vec3* pts, int n, bool& exact);
+
+// projected_rect's bounds for a projected coordinate range [v0, v1] (pixel k's centre at
+// k + 0.5): the pixels centre_lo(v0) to centre_hi(v1), widened by 1e-6 (1 + |v|) pixels (far
+// beyond the projection's rounding). Integral values; monotone in v.
+inline double centre_lo(double v) {
+    return std::ceil(v - 0.5 - 1e-6 * (1 + std::fabs(v)));
+}
+inline double centre_hi(double v) {
+    return std::floor(v - 0.5 + 1e-6 * (1 + std::fabs(v)));
+}
 
 // The varying part of the pixel rays as an affine function of the pixel indices, with a bound on
 // how far the rays of doubles lie from it: for every pixel (i, j) of the image, componentwise and

@@ -12,8 +12,8 @@ namespace vo {
 namespace {
 
 // Per exterior point: its depth and its conservative pixel bounds, exactly those of
-// projected_rect (raster/pixel_grid.h) for one point. lo(x) and hi(x) are monotone, so the
-// bounds of a triangle are the minima and maxima of its points' bounds.
+// projected_rect (raster/pixel_grid.h) for one point. centre_lo and centre_hi are monotone, so
+// the bounds of a triangle are the minima and maxima of its points' bounds.
 struct ProjectedPoint {
     float depth;
     int16_t x0, x1, y0, y1;
@@ -46,10 +46,8 @@ ProjectedPoint project_point(const Camera& cam, const Vec3& p) {
         q.state |= kWild;
         return q;
     }
-    auto lo = [](double x) { return std::ceil(x - 0.5 - 1e-6 * (1 + std::fabs(x))); };
-    auto hi = [](double x) { return std::floor(x - 0.5 + 1e-6 * (1 + std::fabs(x))); };
-    q.x0 = clamp16(lo(v.x)), q.x1 = clamp16(hi(v.x)), q.y0 = clamp16(lo(v.y)),
-    q.y1 = clamp16(hi(v.y));
+    q.x0 = clamp16(centre_lo(v.x)), q.x1 = clamp16(centre_hi(v.x)), q.y0 = clamp16(centre_lo(v.y)),
+    q.y1 = clamp16(centre_hi(v.y));
     return q;
 }
 
