@@ -64,15 +64,27 @@ struct FileArgs {
     int tile = SortOptions{}.tile;
 };
 
-void BM_File(benchmark::State& state, const FileArgs& args) {
+// The --mesh file and its topology, read on first use and shared by BM_File, BM_FileDfs and
+// BM_FileTiles (the process times one mesh).
+const bench::Scene& file_scene(const FileArgs& args) {
     static bench::Scene scene;
     if (!scene.topo) {
         scene.mesh = read_mesh(args.mesh);
         scene.topo = std::make_unique<Topology>(scene.mesh);
     }
+    return scene;
+}
+
+// The view of --dir and --size on it (perspective).
+View file_view(const bench::Scene& scene, const FileArgs& args) {
+    return framed_view(scene.mesh.bounds(), -args.dir, args.size, args.size,
+                       Projection::perspective);
+}
+
+void BM_File(benchmark::State& state, const FileArgs& args) {
+    const bench::Scene& scene = file_scene(args);
     SxmpvoSorter sorter(*scene.topo);
-    Camera cam(
-        framed_view(scene.mesh.bounds(), -args.dir, args.size, args.size, Projection::perspective));
+    Camera cam(file_view(scene, args));
     SortOptions opt;
     opt.threads = args.threads;
     opt.tile = args.tile;
@@ -88,14 +100,9 @@ void BM_File(benchmark::State& state, const FileArgs& args) {
 // Phase IV alone on the same view (arrows computed once, no PN relations): the relation graph
 // and the depth-first search, for profiling.
 void BM_FileDfs(benchmark::State& state, const FileArgs& args) {
-    static bench::Scene scene;
-    if (!scene.topo) {
-        scene.mesh = read_mesh(args.mesh);
-        scene.topo = std::make_unique<Topology>(scene.mesh);
-    }
+    const bench::Scene& scene = file_scene(args);
     FacePlanes planes(*scene.topo);
-    Camera cam(
-        framed_view(scene.mesh.bounds(), -args.dir, args.size, args.size, Projection::perspective));
+    Camera cam(file_view(scene, args));
     ExactContext ctx;
     std::vector<int8_t> arrows;
     std::vector<uint8_t> has_front;
@@ -110,14 +117,9 @@ void BM_FileDfs(benchmark::State& state, const FileArgs& args) {
 
 // Phase III's tiles alone (Phase II done once), one thread, the pairs collected but not merged.
 void BM_FileTiles(benchmark::State& state, const FileArgs& args) {
-    static bench::Scene scene;
-    if (!scene.topo) {
-        scene.mesh = read_mesh(args.mesh);
-        scene.topo = std::make_unique<Topology>(scene.mesh);
-    }
+    const bench::Scene& scene = file_scene(args);
     FacePlanes planes(*scene.topo);
-    Camera cam(
-        framed_view(scene.mesh.bounds(), -args.dir, args.size, args.size, Projection::perspective));
+    Camera cam(file_view(scene, args));
     PixelGrid grid(cam);
     ExactContext ctx;
     int shift = 3;
