@@ -27,6 +27,8 @@ import subprocess
 import sys
 import time
 
+from peer_run import fmt, machine  # scripts/vtk_peer/peer_run.py, beside this script
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 MESHES = [
@@ -59,15 +61,6 @@ def loadavg():
         return os.getloadavg()[0]
     except OSError:
         return -1.0
-
-
-def machine():
-    cpu = "an unknown CPU"
-    try:
-        cpu = next(ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo") if ln.startswith("model name"))
-    except (OSError, StopIteration):
-        pass
-    return "%s, %d hardware threads" % (cpu, os.cpu_count() or 0)
 
 
 def med(values):
@@ -156,14 +149,6 @@ def linearity(bench_topology):
                      "real_ms": b["real_time"], "cpu_ms": b["cpu_time"], "topo_MB": b["topo_MB"],
                      "mesh_MB": b["mesh_MB"]})
     return rows
-
-
-def fmt(v, digits=3):
-    if v is None:
-        return "-"
-    if isinstance(v, int):
-        return "{:,}".format(v)
-    return "%.*g" % (digits, v)
 
 
 def mib(b):
