@@ -73,7 +73,7 @@ int run_oracle(const std::vector<std::string>& argv, Io& io) {
     View view = view_arg.resolve(mesh.bounds(), size_option(args));
     Camera cam(view, view_arg.label());
     Stopwatch clock;
-    Topology topo(mesh);
+    Topology topo(mesh, nullptr, threads);
     double topo_s = clock.lap();
     Oracle oracle(mesh, topo);
     double build_s = clock.lap();

@@ -126,7 +126,7 @@ int run_render(const std::vector<std::string>& argv, Io& io) {
     View view = view_arg.resolve(mesh.bounds(), size_option(args));
     Camera cam(view, view_arg.label());
     Stopwatch clock;
-    Topology topo(mesh);
+    Topology topo(mesh, nullptr, opt.threads);
     double topo_s = clock.lap();
     std::optional<OverlapReport> overlaps;
     if (args.flag("check")) overlaps = check_overlaps(topo, opt.threads);

@@ -250,7 +250,7 @@ int run_verify(const std::vector<std::string>& argv, Io& io) {
     run.view = view_arg.resolve(mesh.bounds(), size_option(args));
     Camera cam(run.view, view_arg.label());
     Stopwatch clock;
-    Topology topo(mesh);
+    Topology topo(mesh, nullptr, threads);
     run.topo_s = clock.lap();
     std::vector<int32_t> order;
     const bool resolve = !args.flag("no-resolve");
