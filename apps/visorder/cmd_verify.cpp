@@ -15,6 +15,8 @@
 #include "view_arg.h"
 
 #include <filesystem>
+#include <future>
+#include <memory>
 #include <ostream>
 #include <sstream>
 
@@ -46,7 +48,10 @@ options:
   --no-images      check the order only (no rendering)
   --no-resolve     no exact compositing of cyclic components and non-convex cells
   --junit FILE     a JUnit XML report (one test case)
-  --threads N      threads for sorting, tracing and rendering (default 1; 0: all)
+  --threads N      threads for the topology, sorting, tracing and rendering (default 1; 0:
+                   all); with two or more the oracle's tables are built while the order is
+                   sorted (times: oracle_build is then the build's own time, not added to the
+                   wall time)
 
 PASS needs all of: no order violation, no overlapping cells (the oracle's rays inside two cells
 at once: an invalid mesh, for which no order is right), the image within 1e-5 of the oracle's in
@@ -252,6 +257,12 @@ int run_verify(const std::vector<std::string>& argv, Io& io) {
     Stopwatch clock;
     Topology topo(mesh, nullptr, threads);
     run.topo_s = clock.lap();
+    // The oracle's tables need the mesh and the topology only: on two threads or more they are
+    // built while the order is read or sorted (oracle_build then reports the build's own time).
+    std::future<std::unique_ptr<Oracle>> oracle_build;
+    if (threads > 1)
+        oracle_build =
+            std::async(std::launch::async, [&] { return std::make_unique<Oracle>(mesh, topo); });
     std::vector<int32_t> order;
     const bool resolve = !args.flag("no-resolve");
     if (args.value("order")) {
@@ -271,9 +282,12 @@ int run_verify(const std::vector<std::string>& argv, Io& io) {
     // A cyclic view whose components are resolved (composited exactly as units) is exact.
     run.cyclic_unresolved = run.cyclic && (run.units.empty() || !resolve);
     run.sort_s = clock.lap();
-    Oracle oracle(mesh, topo);
+    std::unique_ptr<Oracle> oracle_ptr =
+        oracle_build.valid() ? oracle_build.get() : std::make_unique<Oracle>(mesh, topo);
+    const Oracle& oracle = *oracle_ptr;
     Renderer renderer(topo);
     run.build_s = clock.lap();
+    if (threads > 1) run.build_s = oracle.build_seconds();
     VerifyOptions vo_opt;
     vo_opt.threads = threads, vo_opt.images = !args.flag("no-images"),
     vo_opt.keep_images = args.value("images").has_value();
