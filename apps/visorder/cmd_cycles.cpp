@@ -278,9 +278,9 @@ int run_cycles(const std::vector<std::string>& argv, Io& io) {
     Mesh mesh = load_mesh(args, path, io, run.read_s);
     run.views = make_views(args, mesh.bounds(), size, given);
     Stopwatch clock;
-    Topology topo(mesh);
+    Topology topo(mesh, nullptr, opt.threads);
     run.topology_s = clock.lap();
-    auto sorter = make_sorter(run.sorter, topo);
+    auto sorter = make_sorter(run.sorter, topo, opt.threads);
     run.setup_s = clock.lap();
     Progress progress(io, io.err_is_terminal || args.flag("progress"));
     sort_views(run, *sorter, opt, progress);

@@ -145,7 +145,7 @@ int run_render(const std::vector<std::string>& argv, Io& io) {
         SortOptions so;
         so.threads = opt.threads;
         so.resolve = resolve;
-        SortResult r = make_sorter(sorter_name, topo)->sort(cam, so);
+        SortResult r = make_sorter(sorter_name, topo, opt.threads)->sort(cam, so);
         order = std::move(r.order), cyclic = r.cyclic(), sort_stats = r.stats;
         units = std::move(r.units);
     }
@@ -233,8 +233,9 @@ int run_render(const std::vector<std::string>& argv, Io& io) {
                << " cells composited exactly per pixel (" << group(in_units) << " in "
                << group(static_cast<int64_t>(units.size()))
                << (units.size() == 1 ? " cyclic component, " : " cyclic components, ")
-               << group(st.exact_cells - in_units) << " other non-convex): "
-               << group(st.exact_segments) << " exact segments (--no-resolve: cell projection only)\n";
+               << group(st.exact_cells - in_units)
+               << " other non-convex): " << group(st.exact_segments)
+               << " exact segments (--no-resolve: cell projection only)\n";
     }
     if (cyclic && units.empty()) {
         io.err << "visorder: render: the view is cyclic: no order is image-space correct; see "

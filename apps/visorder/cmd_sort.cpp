@@ -144,7 +144,7 @@ int run_sort(const std::vector<std::string>& argv, Io& io) {
     run.topology_s = clock.lap();
     run.topology_cpu = cpu_seconds() - cpu;
     cpu = cpu_seconds();
-    auto sorter = make_sorter(run.sorter, topo);
+    auto sorter = make_sorter(run.sorter, topo, run.threads);
     run.setup_s = clock.lap();
     run.setup_cpu = cpu_seconds() - cpu;
     SortOptions opt;

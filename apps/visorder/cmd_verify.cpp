@@ -275,7 +275,7 @@ int run_verify(const std::vector<std::string>& argv, Io& io) {
         SortOptions so;
         so.threads = threads;
         so.resolve = resolve;
-        SortResult sr = make_sorter(sorter_name, topo)->sort(cam, so);
+        SortResult sr = make_sorter(sorter_name, topo, threads)->sort(cam, so);
         order = std::move(sr.order), run.cyclic = sr.cyclic(), run.cycles = std::move(sr.cycles);
         run.units = std::move(sr.units);
     }

@@ -31,7 +31,7 @@ namespace vo {
 class MpvoncSorter : public Sorter {
   public:
     // Precomputes the face planes and the cell centroids (view independent).
-    explicit MpvoncSorter(const Topology& topo);
+    explicit MpvoncSorter(const Topology& topo, unsigned threads = 1); // threads: the planes
     std::string name() const override { return "mpvonc"; }
     std::string guarantee() const override;
     SortResult sort(const Camera& cam, const SortOptions& opt) const override;

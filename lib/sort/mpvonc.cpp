@@ -57,8 +57,8 @@ std::vector<int32_t> sorted_roots(const std::vector<uint8_t>& front,
 
 } // namespace
 
-MpvoncSorter::MpvoncSorter(const Topology& topo)
-    : topo_(topo), planes_(topo), centroids_(cell_centroids(topo.mesh())) {}
+MpvoncSorter::MpvoncSorter(const Topology& topo, unsigned threads)
+    : topo_(topo), planes_(topo, threads), centroids_(cell_centroids(topo.mesh())) {}
 
 std::string MpvoncSorter::guarantee() const {
     return "exact for convex connected meshes (MPVO); a heuristic otherwise: exterior cells facing "

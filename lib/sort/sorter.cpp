@@ -7,10 +7,11 @@
 
 namespace vo {
 
-std::unique_ptr<Sorter> make_sorter(const std::string& name, const Topology& topo) {
-    if (name == "sxmpvo") return std::make_unique<SxmpvoSorter>(topo, true);
-    if (name == "mpvo") return std::make_unique<SxmpvoSorter>(topo, false);
-    if (name == "mpvonc") return std::make_unique<MpvoncSorter>(topo);
+std::unique_ptr<Sorter> make_sorter(const std::string& name, const Topology& topo,
+                                    unsigned threads) {
+    if (name == "sxmpvo") return std::make_unique<SxmpvoSorter>(topo, true, threads);
+    if (name == "mpvo") return std::make_unique<SxmpvoSorter>(topo, false, threads);
+    if (name == "mpvonc") return std::make_unique<MpvoncSorter>(topo, threads);
     using Metric = CentroidSorter::Metric;
     if (name == "centroid") return std::make_unique<CentroidSorter>(topo, Metric::distance);
     if (name == "centroid-vtk") return std::make_unique<CentroidSorter>(topo, Metric::view_depth);

@@ -98,7 +98,8 @@ class Sorter {
 };
 
 // "sxmpvo", "mpvo", "mpvonc", "centroid", "centroid-vtk", "power" (sorter_names()).
-std::unique_ptr<Sorter> make_sorter(const std::string& name, const Topology& topo);
+std::unique_ptr<Sorter> make_sorter(const std::string& name, const Topology& topo,
+                                    unsigned threads = 1);
 std::vector<std::string> sorter_names();
 
 // Checks that `order` is a permutation of 0..n-1 (VO_CHECK).

@@ -127,8 +127,8 @@ int tile_shift(int tile) {
 
 } // namespace
 
-SxmpvoSorter::SxmpvoSorter(const Topology& topo, bool use_abuffer)
-    : topo_(topo), planes_(topo), exterior_points_(exterior_points(topo)),
+SxmpvoSorter::SxmpvoSorter(const Topology& topo, bool use_abuffer, unsigned threads)
+    : topo_(topo), planes_(topo, threads), exterior_points_(exterior_points(topo)),
       use_abuffer_(use_abuffer) {}
 
 std::string SxmpvoSorter::guarantee() const {

@@ -12,8 +12,9 @@ namespace vo {
 
 class SxmpvoSorter : public Sorter {
   public:
-    // Precomputes the view-independent face planes (paid once for many views).
-    explicit SxmpvoSorter(const Topology& topo, bool use_abuffer = true);
+    // Precomputes the view-independent face planes (paid once for many views) on `threads`
+    // threads (the same planes for any number).
+    explicit SxmpvoSorter(const Topology& topo, bool use_abuffer = true, unsigned threads = 1);
     std::string name() const override { return use_abuffer_ ? "sxmpvo" : "mpvo"; }
     std::string guarantee() const override;
     SortResult sort(const Camera& cam, const SortOptions& opt) const override;
