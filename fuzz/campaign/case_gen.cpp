@@ -111,26 +111,36 @@ std::string halve_largest(const std::vector<ParamSpec>& specs,
 
 // Generates with integer parameters halved until the mesh fits the budget (a halving that makes
 // the parameters invalid is undone and that parameter left alone); false when this draw of
-// parameters gives no valid mesh within the budget.
+// parameters gives no valid mesh within the budget. A halving after which the generator reports
+// the very same excess is undone too, and that parameter left alone until the excess changes:
+// it does not change the size now (`points` for a mesher that takes none, or while the surface
+// alone is too large), and halving it further would repeat the same work.
 bool try_generate(const families::FamilyInfo& f, std::map<std::string, std::string>& params,
                   uint64_t seed, int64_t budget, Mesh& out, const GenerateHook& hook) {
     Limits limits;
     limits.max_cells = static_cast<uint64_t>(budget);
-    std::vector<std::string> frozen;
+    std::vector<std::string> frozen, idle;
     std::map<std::string, std::string> before = params;
-    std::string last;
+    std::string last, last_excess;
     for (int step = 0; step < 64; ++step) {
         try {
             if (hook) hook(f.name, params, seed);
             out = families::generate(f.name, params, seed, limits);
             return true;
-        } catch (const ResourceError&) {
+        } catch (const ResourceError& e) {
+            if (!last.empty() && e.what() == last_excess)
+                params = before, idle.push_back(last);
+            else
+                idle.clear();
+            last_excess = e.what();
         } catch (const Error&) {
             if (last.empty()) return false; // the drawn parameters themselves are invalid
             params = before, frozen.push_back(last);
         }
         before = params;
-        last = halve_largest(f.params, params, frozen);
+        std::vector<std::string> skip = frozen;
+        skip.insert(skip.end(), idle.begin(), idle.end());
+        last = halve_largest(f.params, params, skip);
         if (last.empty()) return false;
     }
     return false;

@@ -3,6 +3,7 @@
 
 #if defined(VISORDER_HAVE_TETGEN) && defined(VISORDER_HAVE_OPENMESH)
 
+#include "core/error.h"
 #include "families/nonconvex/nonconvex.h"
 #include "families/registry.h"
 #include "family_cases.h"
@@ -67,6 +68,51 @@ TEST(Nonconvex, QualityMeshesAreFiner) {
         "nonconvex",
         {{"shape", "blob"}, {"resolution", "5"}, {"mesher", "quality"}, {"ratio", "1.4"}}, 1);
     EXPECT_GT(q.num_cells(), plc.num_cells());
+}
+
+// Parameters far over the limits are refused before the expensive part: a PLC's surface
+// triangles bound its tetrahedra from below (a quarter of them), so TetGen does not run; the
+// delaunay mesher stops drawing inner points once the size check fails. Both stay the
+// ResourceError the full run would give (the campaign halves parameters on it).
+TEST(Nonconvex, OversizedParametersAreRefusedBeforeMeshing) {
+    Limits small;
+    small.max_cells = 50;
+    for (const char* mesher : {"plc", "quality"}) {
+        SCOPED_TRACE(mesher);
+        try {
+            generate("nonconvex", {{"shape", "shells"}, {"mesher", mesher}, {"resolution", "64"}},
+                     3, small);
+            ADD_FAILURE() << "no ResourceError";
+        } catch (const ResourceError& e) {
+            // The count refused is the bound itself, a quarter of the surface triangles (TetGen
+            // would have made several times more).
+            std::size_t tris = 0;
+            for (const Surface& f : make_surfaces(SurfaceShape::shells, 64, 3).surfaces)
+                tris += f.tris.size();
+            EXPECT_NE(std::string(e.what()).find(std::to_string((tris + 3) / 4) +
+                                                 " cells, more than the limit 50"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+    try {
+        generate(
+            "nonconvex",
+            {{"shape", "blob"}, {"mesher", "delaunay"}, {"resolution", "4"}, {"points", "100000"}},
+            3, small);
+        ADD_FAILURE() << "no ResourceError";
+    } catch (const ResourceError& e) {
+        EXPECT_NE(std::string(e.what()).find("before all 100000 inner points were drawn"),
+                  std::string::npos)
+            << e.what();
+    }
+    // Within the limits the same parameters still mesh.
+    Limits roomy;
+    roomy.max_cells = 1 << 20;
+    EXPECT_GT(
+        generate("nonconvex", {{"shape", "blob"}, {"mesher", "plc"}, {"resolution", "8"}}, 3, roomy)
+            .num_cells(),
+        0u);
 }
 
 #endif

@@ -94,9 +94,18 @@ Bounds3 bounds_of(const SurfaceSet& s) {
     return b;
 }
 
-// The delaunay mesher's points: jittered surface vertices, then random points inside.
+// The size check of the delaunay mesher's input (at most 8 cells a point, estimated): throws
+// ResourceError when n points are too many.
+void check_delaunay_size(std::size_t n, const Limits& limits) {
+    check_mesh_size(kName, n, 8 * n, 32 * n, limits);
+}
+
+// The delaunay mesher's points: jittered surface vertices, then random points inside. The
+// size check runs as the points are drawn (it only grows with them), so that parameters far
+// over the limits are refused before drawing all their points (each an exact inside test
+// against every surface triangle).
 std::vector<Vec3> delaunay_points(const NonconvexParams& p, const SurfaceSet& set,
-                                  const SurfaceInsideTest& inside) {
+                                  const SurfaceInsideTest& inside, const Limits& limits) {
     Rng rng(p.seed, 61);
     const Bounds3 box = bounds_of(set);
     const double eps = 1e-4 * box.diagonal();
@@ -112,7 +121,16 @@ std::vector<Vec3> delaunay_points(const NonconvexParams& p, const SurfaceSet& se
         Vec3 q{rng.uniform(box.lo.x, box.hi.x), rng.uniform(box.lo.y, box.hi.y),
                rng.uniform(box.lo.z, box.hi.z)};
         if (inside(q) == 1) pts.push_back(q), ++accepted;
+        if ((accepted & 63) == 0) {
+            try {
+                check_delaunay_size(pts.size(), limits);
+            } catch (const ResourceError& e) { // says what was asked: a different ask, another text
+                throw ResourceError(std::string(e.what()) + " before all " +
+                                    std::to_string(p.points) + " inner points were drawn");
+            }
+        }
     }
+    check_delaunay_size(pts.size(), limits);
     return pts;
 }
 
@@ -254,9 +272,7 @@ Mesh make_nonconvex(const NonconvexParams& p, const Limits& limits) {
     if (p.mesher == Mesher::delaunay) {
         const SurfaceInsideTest inside(set);
         TetgenInput in;
-        in.points = delaunay_points(p, set, inside);
-        check_mesh_size(kName, in.points.size(), 8 * in.points.size(), 32 * in.points.size(),
-                        limits);
+        in.points = delaunay_points(p, set, inside, limits);
         out = run_tetgen(kName, in, "", limits.max_points);
         for (const auto& t : out.tets) {
             Vec3 g =
@@ -265,7 +281,13 @@ Mesh make_nonconvex(const NonconvexParams& p, const Limits& limits) {
         }
     } else {
         std::string sw = p.mesher == Mesher::plc ? "p" : "pq" + format_number(p.ratio);
-        out = run_tetgen(kName, plc_input(set), sw, limits.max_points);
+        TetgenInput in = plc_input(set);
+        // Every surface triangle is a face of one tetrahedron and a tetrahedron has four faces,
+        // and TetGen keeps every input point: a lower bound of the result, checked before
+        // TetGen runs (parameters far over the limits cost seconds of TetGen otherwise).
+        const uint64_t at_least = (in.facets.size() + 3) / 4;
+        check_mesh_size(kName, in.points.size(), at_least, 4 * at_least, limits);
+        out = run_tetgen(kName, in, sw, limits.max_points);
         keep.assign(out.tets.size(), 1);
     }
     if (out.zero_volume > 0)
