@@ -44,9 +44,12 @@ struct TetLinks {
     // Empty when the mesh has too many cells to code as (cell << 2 | k).
     TetLinks(const Mesh& mesh, const CellTable& table);
     bool empty() const { return cells.empty(); }
-    // The oracle triangle and cell that next code `n` (>= 0) enters.
+    const TetLink& cell(int32_t c) const { return cells[static_cast<std::size_t>(c)]; }
+    const WalkVertex& vertex(int32_t v) const { return vertices[static_cast<std::size_t>(v)]; }
+    // The cell that next code `n` (>= 0) enters, and the oracle triangle it enters through.
+    static int32_t cell_of(int32_t n) { return n >> 2; }
     int32_t tri_of(int32_t n) const {
-        return static_cast<int32_t>(cells[static_cast<std::size_t>(n >> 2)].tri_begin) + (n & 3);
+        return static_cast<int32_t>(cell(cell_of(n)).tri_begin) + (n & 3);
     }
 };
 

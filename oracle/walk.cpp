@@ -130,17 +130,15 @@ void Walker::emit_with_hit(int32_t cell, int32_t in_tri, bool in_strict, const R
 // the cell comes from its TetLink and its vertices' WalkVertex records (tet_links.h).
 bool Walker::tet_step(int32_t cell, int32_t in_tri, bool in_strict, const RayHit& hin,
                       const FaceSeed& seed, Exit& e) {
-    const TetLink& L = links_->cells[static_cast<std::size_t>(cell)];
+    const TetLink& L = links_->cell(cell);
     // The walk is a chain of dependent loads (a cell's record, then its new vertex): fetch the
     // records the ray may go on to, and their new vertices, while this cell's signs are computed.
     for (int k = 0; k < 4; ++k)
         if (L.next[k] >= 0) {
-            __builtin_prefetch(&links_->cells[static_cast<std::size_t>(L.next[k] >> 2)]);
-            __builtin_prefetch(&links_->vertices[static_cast<std::size_t>(L.across[k])]);
+            __builtin_prefetch(&links_->cell(TetLinks::cell_of(L.next[k])));
+            __builtin_prefetch(&links_->vertex(L.across[k]));
         }
-    const auto vert = [&](int k) -> const WalkVertex& {
-        return links_->vertices[static_cast<std::size_t>(L.id[k])];
-    };
+    const auto vert = [&](int k) -> const WalkVertex& { return links_->vertex(L.id[k]); };
     VertexRay vr[4];
     int loc_of_seed[3] = {-1, -1, -1}, fourth = -1;
     for (int k = 0; k < 4; ++k) {
@@ -232,7 +230,7 @@ bool Walker::tet_step(int32_t cell, int32_t in_tri, bool in_strict, const RayHit
     int32_t c3[3] = {id(x[0]), id(x[1]), id(x[2])};
     std::sort(c3, c3 + 3);
     const WalkVertex* w3[3];
-    for (int j = 0; j < 3; ++j) w3[j] = &links_->vertices[static_cast<std::size_t>(c3[j])];
+    for (int j = 0; j < 3; ++j) w3[j] = &links_->vertex(c3[j]);
     e.hit = ray_triangle_hit(f_.ray, w3[0]->p, w3[1]->p, w3[2]->p, w3[0]->s, w3[1]->s, w3[2]->s);
     emit_with_hit(cell, in_tri, in_strict, hin, e);
     return true;
@@ -281,8 +279,7 @@ int32_t Walker::from(int32_t tri, bool strict, const RayHit* carried) {
         x.tri = -1, x.strict = true, x.next = kViaTwin;
         ++wc_.steps;
         bool ok;
-        if (links_ && seed && !force_general_ &&
-            links_->cells[static_cast<std::size_t>(cell)].walkable) {
+        if (links_ && seed && !force_general_ && links_->cell(cell).walkable) {
             ok = tet_step(cell, tri, strict, hin, *seed, x);
         } else {
             const CellGeom& geom = cells.cells[static_cast<std::size_t>(cell)];
@@ -294,7 +291,7 @@ int32_t Walker::from(int32_t tri, bool strict, const RayHit* carried) {
         if (!ok) return -1;
         // The same triangle: the same exact signs, values and hit in the next cell.
         if (x.next >= 0) {
-            cell = x.next >> 2, tri = links_->tri_of(x.next);
+            cell = TetLinks::cell_of(x.next), tri = links_->tri_of(x.next);
         } else {
             const int32_t next = x.next == kViaTwin ? cells.twin[static_cast<std::size_t>(x.tri)]
                                  : x.next == TetLink::kExterior ? -1
