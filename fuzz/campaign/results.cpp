@@ -71,6 +71,7 @@ void fill_record(CaseRecord& r, const CaseCheck& c) {
     r.rays = c.rays, r.pix_anomalies = c.pix_anomalies;
     r.violations_outside = c.violations_outside, r.audited = c.audited;
     r.audited_decisions = c.audited_decisions, r.disagreements = c.disagreements;
+    r.bound_use = c.bound_use;
     CaseTimes t = c.times;
     t.generate = r.times.generate, t.shrink = r.times.shrink;
     r.times = t;
@@ -103,6 +104,11 @@ std::string record_line(const CaseRecord& r) {
     w.field("audited", r.audited)
         .field("audited_decisions", r.audited_decisions)
         .field("disagreements", r.disagreements);
+    if (!r.bound_use.empty()) {
+        w.key("bound_use").begin_object();
+        for (const auto& [k, v] : r.bound_use) w.field(k, v);
+        w.end_object();
+    }
     w.field("images", r.images)
         .field("image_max_abs", r.image_max_abs)
         .field("image_differing", r.image_differing)
@@ -174,6 +180,13 @@ CaseRecord record_from_json(const Json& j, const std::string& src) {
         r.audited = flag(j, "audited", src);
         r.audited_decisions = static_cast<uint64_t>(num(j, "audited_decisions", src));
         r.disagreements = static_cast<uint64_t>(num(j, "disagreements", src));
+    }
+    if (const Json* use = j.find("bound_use")) { // newer records, audited cases only
+        if (!use->is_object()) throw InputError(src, "bound_use", "not an object");
+        for (const auto& [k, v] : use->as_object()) {
+            if (!v.is_number()) throw InputError(src, "bound_use." + k, "not a number");
+            r.bound_use[k] = v.as_number();
+        }
     }
     r.images = flag(j, "images", src), r.image_max_abs = num(j, "image_max_abs", src);
     r.image_differing = static_cast<int64_t>(num(j, "image_differing", src));
@@ -264,6 +277,7 @@ Summary summarize(const std::vector<CaseRecord>& records) {
             break;
         }
         s.audited += r.audited ? 1 : 0, s.audited_decisions += r.audited_decisions;
+        for (const auto& [k, v] : r.bound_use) s.bound_use[k] = std::max(s.bound_use[k], v);
         s.images += r.images ? 1 : 0, s.images_resolved += r.image_resolved ? 1 : 0;
         std::string view = r.view_name.substr(0, r.view_name.find(':'));
         ++s.views[view.empty() ? "(none)" : view];
@@ -310,7 +324,9 @@ void write_summary_members(JsonWriter& w, const Summary& s, const CampaignConfig
         .field("audited_decisions", s.audited_decisions)
         .field("images", s.images)
         .field("images_resolved", s.images_resolved);
-    w.key("failures").begin_object();
+    w.key("bound_use").begin_object();
+    for (const auto& [k, v] : s.bound_use) w.field(k, v);
+    w.end_object().key("failures").begin_object();
     for (const auto& [k, n] : s.failures) w.field(k, n);
     w.end_object().key("families").begin_object();
     for (const auto& [name, f] : s.families) {
@@ -341,6 +357,15 @@ std::string fixed(double v, int decimals) {
     return buf;
 }
 
+// The kinds by decreasing share.
+std::vector<std::pair<std::string, double>>
+bound_use_by_share(const std::map<std::string, double>& use) {
+    std::vector<std::pair<std::string, double>> v(use.begin(), use.end());
+    std::stable_sort(v.begin(), v.end(),
+                     [](const auto& a, const auto& b) { return a.second > b.second; });
+    return v;
+}
+
 std::string padded(const std::string& s, std::size_t width, bool right = true) {
     if (s.size() >= width) return s;
     return right ? std::string(width - s.size(), ' ') + s : s + std::string(width - s.size(), ' ');
@@ -356,6 +381,12 @@ std::string summary_text(const Summary& s, const CampaignConfig& c) {
     o << "outcomes: " << s.pass << " pass, " << s.cyclic << " cyclic, " << s.fail << " fail, "
       << s.skip << " skip; " << s.audited << " audited (" << s.audited_decisions
       << " float decisions re-decided exactly)\n";
+    if (!s.bound_use.empty()) {
+        o << "audit: largest error seen, as a share of its bound:";
+        for (const auto& [k, v] : bound_use_by_share(s.bound_use))
+            o << " " << k << " " << fixed(v, 3);
+        o << "\n";
+    }
     if (s.images > 0)
         o << "images: " << s.images << " compared with the oracle's, " << s.images_resolved
           << " of them cyclic views rendered from the resolved order\n";

@@ -34,6 +34,7 @@ struct CaseRecord {
     int64_t violations_outside = 0; // order violations outside the witnesses' closure
     bool audited = false;           // the case's float decisions were re-decided exactly
     uint64_t audited_decisions = 0, disagreements = 0;
+    std::map<std::string, double> bound_use; // per predicate kind (CaseCheck::bound_use)
     TruthKind claim = TruthKind::unknown;
     bool images = false;
     double image_max_abs = 0;
@@ -87,8 +88,11 @@ std::vector<FailureSignature> failure_signatures(const std::vector<CaseRecord>& 
 
 struct Summary {
     int64_t cases = 0, pass = 0, cyclic = 0, fail = 0, skip = 0;
-    int64_t audited = 0;                     // cases audited
-    uint64_t audited_decisions = 0;          // float decisions re-decided exactly in them
+    int64_t audited = 0;            // cases audited
+    uint64_t audited_decisions = 0; // float decisions re-decided exactly in them
+    // Per predicate kind, the largest audited error as a share of its bound over the cases:
+    // a bound k times too small can show only where this exceeds 1 / k.
+    std::map<std::string, double> bound_use;
     int64_t images = 0, images_resolved = 0; // images compared (of cyclic views, resolved)
     std::map<std::string, FamilyCounts> families;
     std::map<std::string, int64_t> failures; // by kind

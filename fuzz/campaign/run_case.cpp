@@ -153,6 +153,12 @@ std::vector<std::pair<int32_t, int32_t>> face_relations(const Topology& topo, co
 void collect_audit(CaseCheck& r, const ExactStats& s, const char* where) {
     r.audited_decisions += s.audited_total();
     r.disagreements += s.disagreements();
+    for (int k = 0; k < kPredicateKinds; ++k) {
+        const double u = s.bound_use[static_cast<std::size_t>(k)];
+        if (u <= 0) continue;
+        double& v = r.bound_use[to_string(static_cast<PredicateKind>(k))];
+        v = std::max(v, u);
+    }
     if (r.audit_finding.empty() && !s.first_disagreement.empty())
         r.audit_finding = s.first_disagreement, r.audit_where = where;
 }

@@ -10,6 +10,7 @@
 #include "view/view.h"
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,8 @@ struct CaseCheck {
     std::vector<Witness> witnesses; // as reported (for the reproducer's cycles.jsonl)
     bool audited = false;           // every float decision of the case re-decided exactly
     uint64_t audited_decisions = 0, disagreements = 0;
+    // Per predicate kind, the largest audited error as a share of its bound (ExactStats).
+    std::map<std::string, double> bound_use;
     AuditFinding audit_finding; // the first disagreement (its literal inputs)
     std::string audit_where;    // "sorter", "oracle", "renderer" or "topology"
     int64_t pix_anomalies = 0;  // from the sorter (sxmpvo): A-buffer lists that do not alternate

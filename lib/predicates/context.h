@@ -84,6 +84,15 @@ namespace exact {
 // Where the exact value factor * P(inputs) lies against [lo, hi]: -1 below, 0 inside, +1 above
 // (exact: Mpzf; lo and hi are doubles). P and its inputs as AuditPoly states; none: 0.
 int audit_position(const AuditInputs& in, double lo, double hi);
+
+// The audit of one float value against the exact one: where the exact value lies against
+// [value - slack, value + slack] (exact, as audit_position), and |exact - value| rounded to a
+// double (for reporting only; 0 when the site states no polynomial).
+struct AuditCheck {
+    int position = 0;
+    double error = 0;
+};
+AuditCheck audit_check(const AuditInputs& in, double value, double slack);
 } // namespace exact
 
 // An audited decision the filter took wrongly: its sign, the exact one, the float value and the
@@ -102,10 +111,14 @@ struct AuditFinding {
 // How often each predicate could not be decided by its float filter (and so ran exactly, or, in
 // float_only mode, took the float sign); with an audit, how many decisions were re-decided and
 // how many of them disagreed.
+// bound_use: per kind, the largest |float value - exact value| an audit saw, as a share of the
+// bound the filter used (plus the value's own rounding): above 1 is a disagreement; a bound k
+// times too small can show only where the share exceeds 1 / k.
 struct ExactStats {
     std::array<std::uint64_t, kPredicateKinds> uncertain{};
     std::array<std::uint64_t, kPredicateKinds> audited{};
     std::array<std::uint64_t, kPredicateKinds> disagreed{};
+    std::array<double, kPredicateKinds> bound_use{};
     AuditFinding first_disagreement;
     std::uint64_t& operator[](PredicateKind k) { return uncertain[static_cast<int>(k)]; }
     std::uint64_t operator[](PredicateKind k) const { return uncertain[static_cast<int>(k)]; }
@@ -113,7 +126,11 @@ struct ExactStats {
     std::uint64_t audited_total() const;
     std::uint64_t disagreements() const;
     void record_disagreement(const AuditFinding& f);
-    // Sums the counters; keeps this one's first disagreement, else o's.
+    void note_bound_use(PredicateKind k, double share) {
+        double& u = bound_use[static_cast<std::size_t>(k)];
+        if (share > u) u = share;
+    }
+    // Sums the counters (bound_use: the larger); keeps this one's first disagreement, else o's.
     ExactStats& operator+=(const ExactStats& o);
 };
 
@@ -176,6 +193,18 @@ inline Sign resolve(ExactContext& ctx, PredicateKind kind, Sign float_sign, Exac
 
 namespace detail {
 
+// The audit of a float value against its (scaled) bound, allowing one rounding of the value
+// itself (u |value|): a violation is a disagreement (outside_bound); the share of the bound used
+// is noted either way.
+inline void check_bound(ExactContext& ctx, PredicateKind kind, Sign taken, Sign truth, double value,
+                        double bound, const AuditInputs& in) {
+    const double slack = bound + 0x1p-53 * std::fabs(value);
+    const exact::AuditCheck c = exact::audit_check(in, value, slack);
+    if (slack > 0) ctx.stats.note_bound_use(kind, c.error / slack);
+    if (c.position != 0)
+        ctx.stats.record_disagreement({kind, taken, truth, value, bound, in, true});
+}
+
 // The audit of one decision the filter took (sign `taken`, float value, scaled bound): its sign
 // against the exact one and, when the site states its polynomial, the value within its bound of
 // the exact value (one rounding of the value itself allowed: u |value|).
@@ -190,9 +219,7 @@ void audit_decision(ExactContext& ctx, PredicateKind kind, Sign taken, double va
     }
     AuditInputs in = inputs_fn();
     if (in.poly == AuditPoly::none || !(bound < INFINITY)) return;
-    const double slack = bound + 0x1p-53 * std::fabs(value);
-    if (exact::audit_position(in, value - slack, value + slack) != 0)
-        ctx.stats.record_disagreement({kind, taken, truth, value, bound, in, true});
+    check_bound(ctx, kind, taken, truth, value, bound, in);
 }
 
 // decide() under an active policy: the bound scaled, and with an audit the exact sign of every
@@ -243,10 +270,7 @@ inline void audit_bound(ExactContext& ctx, PredicateKind kind, double value, dou
     if (!(bound < INFINITY)) return;
     ++ctx.stats.audited[static_cast<std::size_t>(kind)];
     AuditInputs in = inputs_fn();
-    const double slack = bound + 0x1p-53 * std::fabs(value);
-    if (exact::audit_position(in, value - slack, value + slack) != 0)
-        ctx.stats.record_disagreement(
-            {kind, sign_of(value), sign_of(value), value, bound, in, true});
+    detail::check_bound(ctx, kind, sign_of(value), sign_of(value), value, bound, in);
 }
 
 // The same decision for filters with a fallback of their own (a cache, extra counters): true and

@@ -193,7 +193,7 @@ Z audit_value(const AuditInputs& in) {
         ZVec n1 = crs(sub(P(1), P(0)), sub(P(2), P(0))), n2 = crs(sub(P(4), P(3)), sub(P(5), P(3)));
         return dt(n1, sub(P(0), o)) * dt(n2, d) - dt(n2, sub(P(3), o)) * dt(n1, d);
     }
-    case AuditPoly::hit_difference: // handled by audit_position (quotients)
+    case AuditPoly::hit_difference: // quotients: audit_quotient
     case AuditPoly::hit_t:
     case AuditPoly::inverse_hit_t:
     case AuditPoly::none:
@@ -202,42 +202,71 @@ Z audit_value(const AuditInputs& in) {
     return Z(0);
 }
 
-int position(const Z& v, double lo, double hi) {
-    if (to_sign(v - zd(lo)) == Sign::negative) return -1;
-    if (to_sign(v - zd(hi)) == Sign::positive) return 1;
+// The audited value as a quotient num / den with den > 0 (den = 1 for the polynomials); false
+// when the quotient is undefined (den = 0) or the site states no polynomial.
+bool audit_quotient(const AuditInputs& in, Z& num, Z& den) {
+    auto P = [&](int k) { return zv(in.p[static_cast<std::size_t>(k)]); };
+    switch (in.poly) {
+    case AuditPoly::none:
+        return false;
+    case AuditPoly::hit_t:
+    case AuditPoly::inverse_hit_t: {
+        // t = N.(a - o) / N.d, or -1 / t = -N.d / N.(a - o)
+        ZVec n = crs(sub(P(1), P(0)), sub(P(2), P(0)));
+        num = dt(n, sub(P(0), P(3))), den = dt(n, P(4));
+        if (in.poly == AuditPoly::inverse_hit_t) std::swap(num, den), num = -num;
+        break;
+    }
+    case AuditPoly::hit_difference: {
+        // t1 - t2 = (n1 D2 - n2 D1) / (D1 D2)
+        ZVec o = P(6), d = P(7);
+        ZVec n1 = crs(sub(P(1), P(0)), sub(P(2), P(0))), n2 = crs(sub(P(4), P(3)), sub(P(5), P(3)));
+        Z D1 = dt(n1, d), D2 = dt(n2, d);
+        num = dt(n1, sub(P(0), o)) * D2 - dt(n2, sub(P(3), o)) * D1, den = D1 * D2;
+        break;
+    }
+    default:
+        num = audit_value(in), den = Z(1);
+        break;
+    }
+    if (to_sign(den) == Sign::zero) return false;
+    num = Z(in.factor) * num;
+    if (to_sign(den) == Sign::negative) num = -num, den = -den;
+    return true;
+}
+
+// z * den, without the multiplication for the polynomials' den = 1.
+Z times(double z, const Z& den, bool unit) {
+    return unit ? zd(z) : zd(z) * den;
+}
+
+int quotient_position(const Z& num, const Z& den, bool unit, double lo, double hi) {
+    if (to_sign(num - times(lo, den, unit)) == Sign::negative) return -1;
+    if (to_sign(num - times(hi, den, unit)) == Sign::positive) return 1;
     return 0;
+}
+
+bool is_polynomial(AuditPoly p) {
+    return p != AuditPoly::hit_t && p != AuditPoly::inverse_hit_t && p != AuditPoly::hit_difference;
 }
 
 } // namespace
 
 int audit_position(const AuditInputs& in, double lo, double hi) {
-    if (in.poly == AuditPoly::none) return 0;
-    auto P = [&](int k) { return zv(in.p[static_cast<std::size_t>(k)]); };
-    if (in.poly == AuditPoly::hit_t || in.poly == AuditPoly::inverse_hit_t) {
-        // t = N.(a - o) / N.d, or -1 / t = -N.d / N.(a - o), against [lo, hi]
-        ZVec n = crs(sub(P(1), P(0)), sub(P(2), P(0)));
-        Z num = dt(n, sub(P(0), P(3))), den = dt(n, P(4));
-        if (in.poly == AuditPoly::inverse_hit_t) std::swap(num, den), num = -num;
-        num = Z(in.factor) * num;
-        if (to_sign(den) == Sign::zero) return 0;
-        if (to_sign(den) == Sign::negative) num = -num, den = -den;
-        if (to_sign(num - zd(lo) * den) == Sign::negative) return -1;
-        if (to_sign(num - zd(hi) * den) == Sign::positive) return 1;
-        return 0;
-    }
-    if (in.poly != AuditPoly::hit_difference)
-        return position(Z(in.factor) * audit_value(in), lo, hi);
-    // t1 - t2 = (n1 D2 - n2 D1) / (D1 D2): compare n1 D2 - n2 D1 with [lo, hi] D1 D2.
-    ZVec o = P(6), d = P(7);
-    ZVec n1 = crs(sub(P(1), P(0)), sub(P(2), P(0))), n2 = crs(sub(P(4), P(3)), sub(P(5), P(3)));
-    Z D1 = dt(n1, d), D2 = dt(n2, d), den = D1 * D2;
-    if (to_sign(den) == Sign::zero) return 0;
-    Z num = Z(in.factor) * (dt(n1, sub(P(0), o)) * D2 - dt(n2, sub(P(3), o)) * D1);
-    const bool neg = to_sign(den) == Sign::negative;
-    if (neg) num = -num, den = -den;
-    if (to_sign(num - zd(lo) * den) == Sign::negative) return -1;
-    if (to_sign(num - zd(hi) * den) == Sign::positive) return 1;
-    return 0;
+    Z num, den;
+    if (!audit_quotient(in, num, den)) return 0;
+    return quotient_position(num, den, is_polynomial(in.poly), lo, hi);
+}
+
+AuditCheck audit_check(const AuditInputs& in, double value, double slack) {
+    Z num, den;
+    if (!audit_quotient(in, num, den)) return {};
+    const bool unit = is_polynomial(in.poly);
+    AuditCheck c;
+    c.position = quotient_position(num, den, unit, value - slack, value + slack);
+    c.error = std::fabs(CGAL::to_double(num - times(value, den, unit)));
+    if (!unit) c.error /= CGAL::to_double(den);
+    return c;
 }
 
 } // namespace vo::exact

@@ -70,6 +70,7 @@ ExactStats& ExactStats::operator+=(const ExactStats& o) {
         uncertain[i] += o.uncertain[i];
         audited[i] += o.audited[i];
         disagreed[i] += o.disagreed[i];
+        bound_use[i] = std::max(bound_use[i], o.bound_use[i]);
     }
     if (first_disagreement.empty()) first_disagreement = o.first_disagreement;
     return *this;

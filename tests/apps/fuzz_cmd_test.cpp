@@ -260,11 +260,23 @@ TEST(FuzzCmd, AuditFindsASeededFilterBug) {
     Json j = parse_json(ok);
     EXPECT_EQ(number_at(j, "audited"), 6);
     EXPECT_GT(number_at(j, "audited_decisions"), 1000);
+    // The share of each bound the errors used: some, and within the derived bounds.
+    const Json* use = member_at(j, "bound_use");
+    ASSERT_TRUE(use && use->is_object() && !use->as_object().empty()) << ok.out;
+    for (const auto& [kind, share] : use->as_object()) {
+        EXPECT_GT(share.as_number(), 0.0) << kind;
+        EXPECT_LE(share.as_number(), 1.0) << kind;
+    }
     std::string out = scratch("m");
     RunResult bad = run_visorder(campaign(
         out, 40, {"--audit", "--sorter", "mutant-bound-predicates", "--json", "--no-shrink"}));
     EXPECT_EXIT_CODE(bad, 1);
-    EXPECT_GT(number_at(parse_json(bad), "failures.audit"), 0) << bad.out;
+    Json jb = parse_json(bad);
+    EXPECT_GT(number_at(jb, "failures.audit"), 0) << bad.out;
+    double most = 0; // the seeded bound was overrun somewhere
+    if (const Json* u = member_at(jb, "bound_use"))
+        for (const auto& [kind, share] : u->as_object()) most = std::max(most, share.as_number());
+    EXPECT_GT(most, 1.0) << bad.out;
     std::string dir = first_repro(out);
     ASSERT_FALSE(dir.empty());
     Json audit = Json::parse(read_file(dir + "/audit.json"), "audit.json");

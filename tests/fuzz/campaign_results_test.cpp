@@ -52,12 +52,14 @@ TEST(CampaignResults, RecordLinesReadBack) {
     r.cycles = 2, r.cycles_verified = 1, r.images = true, r.image_max_abs = 0.25, r.rays = 289;
     r.times.trace = 0.5, r.times.shrink = 1.5, r.seconds = 2.25, r.repro = "out/repro/case-41",
     r.repro_cells = 4;
+    r.audited = true, r.bound_use = {{"orient3d", 0.4375}, {"hit_depth", 0.25}};
     std::string line = record_line(r);
     EXPECT_EQ(line.find('\n'), std::string::npos);
     CaseRecord b = record_from_json(Json::parse(line, "t"), "t");
     EXPECT_EQ(record_line(b), line);
     EXPECT_EQ(b.family_seed, r.family_seed); // 64 bits survive (as text)
     EXPECT_EQ(b.kind, FailureKind::cycle_missed);
+    EXPECT_EQ(b.bound_use, r.bound_use);
     CaseRecord crash = record_from_json(
         Json::parse(crash_line(7, "SIGSEGV", "generate", "visorder gen x --seed 1"), "t"), "t");
     EXPECT_EQ(crash.index, 7);
@@ -248,7 +250,10 @@ TEST(CampaignSummary, CountsPerFamilyOutcomeAndKind) {
     rs[2].family = "b", rs[2].outcome = Outcome::cyclic, rs[2].view_name = "special:ring";
     rs[3].family = "b", rs[3].outcome = Outcome::fail, rs[3].kind = FailureKind::violations,
     rs[3].rays = 10;
+    rs[0].bound_use = {{"orient3d", 0.25}}, rs[3].bound_use = {{"orient3d", 0.5}, {"arrow", 0.125}};
     Summary s = summarize(rs);
+    EXPECT_EQ(s.bound_use.at("orient3d"), 0.5); // the largest over the cases
+    EXPECT_EQ(s.bound_use.at("arrow"), 0.125);
     EXPECT_EQ(s.cases, 4);
     EXPECT_EQ(s.pass, 1);
     EXPECT_EQ(s.fail, 2);
@@ -259,6 +264,8 @@ TEST(CampaignSummary, CountsPerFamilyOutcomeAndKind) {
     EXPECT_EQ(s.rays, 10u);
     std::string text = summary_text(s, CampaignConfig{});
     EXPECT_NE(text.find("violations 2"), std::string::npos) << text;
+    EXPECT_NE(text.find("as a share of its bound: orient3d 0.500 arrow 0.125"), std::string::npos)
+        << text;
 }
 
 #endif

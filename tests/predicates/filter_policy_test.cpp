@@ -118,6 +118,53 @@ TEST(FilterPolicy, DerivedBoundsHoldForEveryAuditedValue) {
     EXPECT_EQ(ctx.stats.disagreements(), 0u);
 }
 
+// The audit notes how much of each bound the errors used: some, never more than all of it with
+// the derived bounds, and more than all of it where a bound is far too small.
+TEST(FilterPolicy, AuditNotesTheShareOfTheBoundUsed) {
+    auto run = [](double scale) {
+        ExactContext ctx;
+        ctx.policy.set_bound_scale(PredicateKind::orient3d, scale);
+        ctx.policy.set_audit(true);
+        for (int k = 0; k < 2000; ++k) {
+            const double s = 0.1 + 1e-3 * k;
+            Vec3 a{s, 0.3 * s, 0.7}, b{1.3 - s, 0.9, s * s}, c{0.2, s + 0.1, 1.1}, d{0.77, 0.2, s};
+            (void)orient3d(a, b, c, d, ctx);
+        }
+        return ctx.stats;
+    };
+    const ExactStats derived = run(1.0), small = run(1.0 / 64);
+    const double use = derived.bound_use[static_cast<std::size_t>(PredicateKind::orient3d)];
+    EXPECT_GT(use, 0.0);
+    EXPECT_LE(use, 1.0);
+    EXPECT_EQ(derived.bound_use[static_cast<std::size_t>(PredicateKind::ray_side)], 0.0);
+    EXPECT_GT(small.bound_use[static_cast<std::size_t>(PredicateKind::orient3d)], 1.0);
+    EXPECT_GT(small.disagreements(), 0u);
+    ExactStats sum = derived;
+    sum += small;
+    EXPECT_EQ(sum.bound_use[static_cast<std::size_t>(PredicateKind::orient3d)],
+              small.bound_use[static_cast<std::size_t>(PredicateKind::orient3d)]);
+}
+
+// audit_check on literal values: the error is |exact - value| and the position is exact.
+TEST(FilterPolicy, AuditCheckMeasuresTheError) {
+    const AuditInputs unit{"orient2d", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, AuditPoly::orient2d};
+    exact::AuditCheck c = exact::audit_check(unit, 1.5, 1.0); // exact value 1
+    EXPECT_EQ(c.position, 0);
+    EXPECT_EQ(c.error, 0.5);
+    EXPECT_EQ(exact::audit_check(unit, 1.5, 0.25).position, -1);
+    EXPECT_EQ(exact::audit_check(unit, 0.5, 0.25).position, 1);
+    // t = 2 on the ray from the origin along z through the plane z = 2; -1 / t = -0.5.
+    const AuditInputs t{
+        "hit_t", {{0, 0, 2}, {1, 0, 2}, {0, 1, 2}, {0, 0, 0}, {0, 0, 1}}, AuditPoly::hit_t};
+    EXPECT_EQ(exact::audit_check(t, 2.25, 1.0).error, 0.25);
+    AuditInputs inv = t;
+    inv.poly = AuditPoly::inverse_hit_t;
+    c = exact::audit_check(inv, -0.5, 0x1p-60);
+    EXPECT_EQ(c.error, 0.0);
+    EXPECT_EQ(c.position, 0);
+    EXPECT_EQ(exact::audit_check(AuditInputs{}, 3.0, 1.0).error, 0.0); // no polynomial
+}
+
 // Without an audit a scaled bound silently changes results (what the self-test's mutants seed).
 TEST(FilterPolicy, BoundScaleAloneChangesDecisionsSilently) {
     ExactContext ctx;
