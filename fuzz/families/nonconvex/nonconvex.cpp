@@ -116,19 +116,22 @@ std::vector<Vec3> delaunay_points(const NonconvexParams& p, const SurfaceSet& se
                    dz = rng.uniform(-eps, eps);
             pts.push_back(q + Vec3{dx, dy, dz});
         }
+    auto check_drawn = [&] {
+        try {
+            check_delaunay_size(pts.size(), limits);
+        } catch (const ResourceError& e) { // says what was asked: a different ask, another text
+            throw ResourceError(std::string(e.what()) + " before all " + std::to_string(p.points) +
+                                " inner points were drawn");
+        }
+    };
+    check_drawn(); // the surface's points alone
     int64_t accepted = 0, tries = 0;
     while (accepted < p.points && tries++ < 64 * int64_t(p.points) + 1000) {
         Vec3 q{rng.uniform(box.lo.x, box.hi.x), rng.uniform(box.lo.y, box.hi.y),
                rng.uniform(box.lo.z, box.hi.z)};
-        if (inside(q) == 1) pts.push_back(q), ++accepted;
-        if ((accepted & 63) == 0) {
-            try {
-                check_delaunay_size(pts.size(), limits);
-            } catch (const ResourceError& e) { // says what was asked: a different ask, another text
-                throw ResourceError(std::string(e.what()) + " before all " +
-                                    std::to_string(p.points) + " inner points were drawn");
-            }
-        }
+        if (inside(q) != 1) continue;
+        pts.push_back(q);
+        if ((++accepted & 63) == 0) check_drawn();
     }
     check_delaunay_size(pts.size(), limits);
     return pts;
