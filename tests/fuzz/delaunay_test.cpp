@@ -102,6 +102,18 @@ TEST(TetgenDelaunay, BadInputIsRefusedBeforeTetgenSeesIt) {
     in.facets = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}}; // closed: accepted
     EXPECT_EQ(run_tetgen("test", in, "p", 100).tets.size(), 1u);
 }
+
+// Campaign seed 31337 (--images, sizes 7,33,64,101): a TetGen child's assertion message went to
+// the campaign's standard error between its lines; it is now folded into the one-line error.
+TEST(Tetgen, AssertionMessageIsShortenedForTheOneLineError) {
+    EXPECT_EQ(
+        tetgen_assertion_text("visorder: /build/tetgen-OiFYxe/tetgen-1.5.0/tetgen.cxx:11026: "
+                              "tetgenmesh::locateresult tetgenmesh::locate(tetgenmesh::point, "
+                              "tetgenmesh::triface*): Assertion `searchtet->ver != 4' failed.\n"),
+        "tetgen.cxx:11026: Assertion `searchtet->ver != 4' failed.");
+    EXPECT_EQ(tetgen_assertion_text(""), "");
+    EXPECT_EQ(tetgen_assertion_text("Segmentation fault\nAssertion in tetgen.cxx:1"), "");
+}
 #endif
 
 #if defined(VISORDER_HAVE_TETGEN) && defined(VISORDER_HAVE_OPENMESH)

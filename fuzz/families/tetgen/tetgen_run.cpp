@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
+#include <memory>
 #include <sys/wait.h>
 #include <tetgen.h>
 #include <unistd.h>
@@ -213,10 +215,21 @@ std::vector<char> read_all(int fd) {
     return buf;
 }
 
-std::string signal_text(int sig) {
-    std::string name = sig == SIGABRT   ? " (an assertion failed)"
-                       : sig == SIGSEGV ? " (a segmentation fault)"
-                                        : "";
+// What the child wrote to its standard error (TetGen's assertion message): up to 4 KiB.
+std::string read_back(std::FILE* f) {
+    if (!f) return "";
+    std::string s(4096, '\0');
+    std::rewind(f);
+    s.resize(std::fread(s.data(), 1, s.size(), f));
+    return s;
+}
+
+std::string signal_text(int sig, const std::string& child_stderr) {
+    const std::string assertion = tetgen_assertion_text(child_stderr);
+    std::string name =
+        sig == SIGABRT ? " (an assertion failed" + (assertion.empty() ? "" : ": " + assertion) + ")"
+        : sig == SIGSEGV ? " (a segmentation fault)"
+                         : "";
     return "crashed with signal " + std::to_string(sig) + name;
 }
 
@@ -228,10 +241,11 @@ std::string signal_text(int sig) {
 
 // Parses the child's bytes; throws for a crash, a TetGen failure or a short message.
 RawOutput parse_child(const std::string& family, const std::string& sw,
-                      const std::vector<char>& buf, int wstatus) {
+                      const std::vector<char>& buf, int wstatus, const std::string& child_stderr) {
     const std::string where = "gen " + family + ": TetGen ";
     const std::string hint = " with switches '" + sw + "'; try another seed or resolution";
-    if (WIFSIGNALED(wstatus)) throw UsageError(where + signal_text(WTERMSIG(wstatus)) + hint);
+    if (WIFSIGNALED(wstatus))
+        throw UsageError(where + signal_text(WTERMSIG(wstatus), child_stderr) + hint);
     int64_t head[4];
     if (buf.size() < sizeof head) throw UsageError(where + "process ended without output" + hint);
     std::memcpy(head, buf.data(), sizeof head);
@@ -276,11 +290,14 @@ RawOutput run_in_process(const std::string& family, const TetgenInput& in, std::
 
 // TetGen 1.5 aborts (assert) or crashes on some inputs it accepts (tetgen.cxx:20991,
 // suppressbdrysteinerpoint, found by the fuzz campaign): it runs in a child process, so that
-// such a crash becomes a UsageError instead of killing the caller.
+// such a crash becomes a UsageError instead of killing the caller. The child's standard error
+// goes to a temporary file, so that an assertion's message is folded into that one line instead
+// of interrupting the caller's output.
 RawOutput run_isolated(const std::string& family, const TetgenInput& in, const std::string& sw) {
     int fds[2];
     if (::pipe(fds) != 0)
         throw ResourceError("gen " + family + ": cannot create a pipe for TetGen");
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> err(std::tmpfile(), &std::fclose);
     pid_t pid = ::fork();
     if (pid < 0) {
         ::close(fds[0]), ::close(fds[1]);
@@ -288,6 +305,7 @@ RawOutput run_isolated(const std::string& family, const TetgenInput& in, const s
     }
     if (pid == 0) {
         ::close(fds[0]);
+        if (err) ::dup2(::fileno(err.get()), STDERR_FILENO);
         tetgen_child(fds[1], in, sw);
     }
     ::close(fds[1]);
@@ -296,10 +314,19 @@ RawOutput run_isolated(const std::string& family, const TetgenInput& in, const s
     int wstatus = 0;
     while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
     }
-    return parse_child(family, sw, buf, wstatus);
+    return parse_child(family, sw, buf, wstatus, read_back(err.get()));
 }
 
 } // namespace
+
+std::string tetgen_assertion_text(const std::string& child_stderr) {
+    std::string line = child_stderr.substr(0, child_stderr.find('\n'));
+    const std::size_t file = line.find("tetgen.cxx:");
+    const std::size_t what = line.find("Assertion ");
+    if (file == std::string::npos || what == std::string::npos || what < file) return "";
+    const std::size_t colon = line.find(':', file + 11); // after the line number
+    return line.substr(file, colon - file) + ": " + line.substr(what);
+}
 
 TetgenOutput run_tetgen(const std::string& family, const TetgenInput& in,
                         const std::string& switches, uint64_t max_points) {

@@ -43,4 +43,9 @@ extern const bool kIsolateTetgen;
 TetgenOutput run_tetgen(const std::string& family, const TetgenInput& in,
                         const std::string& switches, uint64_t max_points);
 
+// The short form of the assertion message a crashed TetGen child wrote to its standard error
+// ("tetgen.cxx:11026: Assertion `searchtet->ver != 4' failed."), folded into the crash's one-line
+// error; "" when its first line is no TetGen assertion.
+std::string tetgen_assertion_text(const std::string& child_stderr);
+
 } // namespace vo::families
