@@ -256,6 +256,14 @@ std::vector<FailureSignature> failure_signatures(const std::vector<CaseRecord>& 
     return out;
 }
 
+std::vector<std::pair<std::string, double>>
+bound_use_by_share(const std::map<std::string, double>& use) {
+    std::vector<std::pair<std::string, double>> v(use.begin(), use.end());
+    std::stable_sort(v.begin(), v.end(),
+                     [](const auto& a, const auto& b) { return a.second > b.second; });
+    return v;
+}
+
 Summary summarize(const std::vector<CaseRecord>& records) {
     Summary s;
     for (const CaseRecord& r : records) {
@@ -355,15 +363,6 @@ std::string fixed(double v, int decimals) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
     return buf;
-}
-
-// The kinds by decreasing share.
-std::vector<std::pair<std::string, double>>
-bound_use_by_share(const std::map<std::string, double>& use) {
-    std::vector<std::pair<std::string, double>> v(use.begin(), use.end());
-    std::stable_sort(v.begin(), v.end(),
-                     [](const auto& a, const auto& b) { return a.second > b.second; });
-    return v;
 }
 
 std::string padded(const std::string& s, std::size_t width, bool right = true) {

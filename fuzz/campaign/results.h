@@ -110,6 +110,9 @@ struct Summary {
 };
 
 Summary summarize(const std::vector<CaseRecord>& records);
+// Summary::bound_use's kinds by decreasing share.
+std::vector<std::pair<std::string, double>>
+bound_use_by_share(const std::map<std::string, double>& use);
 // The summary as the members of an open object (the caller closes it), or as a whole object.
 void write_summary_members(JsonWriter& w, const Summary& s, const CampaignConfig& c);
 void write_summary_json(JsonWriter& w, const Summary& s, const CampaignConfig& c);

@@ -41,7 +41,7 @@ MutantResult run_one(const SelfTestOptions& opt, const MutantInfo& m) {
     ro.shrink = false, ro.stop_at_first_failure = true;
     const std::string name = m.name;
     CampaignResult r = run_campaign(c, ro, [name](unsigned) { return make_sorter_source(name); });
-    res.cases = r.ran, res.wall = r.summary.wall_seconds;
+    res.cases = r.ran, res.wall = r.summary.wall_seconds, res.bound_use = r.summary.bound_use;
     res.killed = r.first_failure_index >= 0;
     res.index = r.first_failure_index, res.seconds = r.first_failure_seconds;
     for (const CaseRecord& rec : r.records)
@@ -75,6 +75,7 @@ SelfTestReport run_self_test(const SelfTestOptions& opt,
         MutantResult r = run_one(opt, m);
         if (r.control) {
             rep.controls_clean = rep.controls_clean && !r.killed;
+            if (r.info.name == "sxmpvo") rep.control_bound_use = r.bound_use;
         } else {
             ++rep.mutants;
             if (r.killed) ++rep.killed, kill_times.push_back(r.seconds);
@@ -119,6 +120,16 @@ std::string self_test_text(const SelfTestReport& r, const SelfTestOptions& opt) 
          (r.median_seconds >= 0 ? fixed(r.median_seconds, 2) + " s" : std::string("-")) +
          "; controls " + (r.controls_clean ? "clean" : "FAILED (a false alarm)") + "; " +
          fixed(r.wall, 1) + " s wall, " + fixed(r.cpu, 1) + " s CPU\n";
+    if (!r.control_bound_use.empty()) {
+        std::string seen, line;
+        for (const auto& [k, v] : bound_use_by_share(r.control_bound_use)) {
+            line += " " + k + " " + fixed(v, 3);
+            if (v > 0.25) seen += (seen.empty() ? "" : ", ") + k;
+        }
+        s += "bound use of sxmpvo's audited cases (largest error as a share of its bound):" + line +
+             "; a bound 4x too small can show only where it exceeds 0.25: " +
+             (seen.empty() ? std::string("none") : seen) + "\n";
+    }
     return s;
 }
 
@@ -138,6 +149,9 @@ void write_self_test_json(JsonWriter& w, const SelfTestReport& r, const SelfTest
     w.end_array().field("mutation_score", r.score()).field("killed", r.killed);
     w.field("total", r.mutants).field("median_seconds_to_kill", r.median_seconds);
     w.field("controls_clean", r.controls_clean).field("passed", r.passed());
+    w.key("control_bound_use").begin_object();
+    for (const auto& [k, v] : r.control_bound_use) w.field(k, v);
+    w.end_object();
     w.field("wall_seconds", r.wall).field("cpu_seconds", r.cpu).end_object();
 }
 

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ struct MutantResult {
     int64_t index = -1;  // the first failing case
     int64_t cases = 0;   // cases run
     double wall = 0;     // the campaign's wall seconds
+    // Per predicate kind, the largest audited error as a share of its bound (Summary::bound_use;
+    // empty without an audit).
+    std::map<std::string, double> bound_use;
 };
 
 struct SelfTestReport {
@@ -44,6 +48,9 @@ struct SelfTestReport {
     bool controls_clean = true;
     double median_seconds = -1; // to kill, over the killed mutants
     double wall = 0, cpu = 0;
+    // The real sorter's control campaign: how much of each bound its audited errors used, so
+    // which seeded bound bugs the setting can see (a bound k times too small: share > 1 / k).
+    std::map<std::string, double> control_bound_use;
     double score() const { return mutants > 0 ? double(killed) / mutants : 0; }
     bool passed() const { return controls_clean && killed == mutants; }
 };

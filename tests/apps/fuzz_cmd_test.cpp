@@ -302,7 +302,19 @@ TEST(FuzzCmd, SelfTestMeasuresASetting) {
     EXPECT_GE(number_at(j, "median_seconds_to_kill"), 0);
     const Json* rows = j.find("mutants");
     ASSERT_TRUE(rows && rows->is_array());
-    EXPECT_EQ(rows->as_array().size(), 4u); // sxmpvo, mutant-none, the two mutants
+    EXPECT_EQ(rows->as_array().size(), 4u);        // sxmpvo, mutant-none, the two mutants
+    const Json* use = j.find("control_bound_use"); // of the cases the default share audits
+    ASSERT_TRUE(use && use->is_object());
+    for (const auto& [kind, share] : use->as_object()) {
+        EXPECT_GT(share.as_number(), 0.0) << kind;
+        EXPECT_LE(share.as_number(), 1.0) << kind;
+    }
+    RunResult audited =
+        run_visorder({"fuzz", "--self-test", "--cases", "6", "--sizes", "12", "--max-cells", "100",
+                      "--audit", "--mutants", "mutant-arrows"});
+    EXPECT_EXIT_CODE(audited, 0);
+    EXPECT_NE(audited.out.find("bound use of sxmpvo's audited cases"), std::string::npos)
+        << audited.out;
     RunResult text = run_visorder({"fuzz", "--self-test", "--cases", "6", "--sizes", "12",
                                    "--max-cells", "100", "--families", "block", "--views",
                                    "perspective", "--mutants", "mutant-topleft"});
