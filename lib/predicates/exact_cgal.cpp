@@ -202,9 +202,17 @@ Z audit_value(const AuditInputs& in) {
     return Z(0);
 }
 
-// The audited value as a quotient num / den with den > 0 (den = 1 for the polynomials); false
-// when the quotient is undefined (den = 0) or the site states no polynomial.
-bool audit_quotient(const AuditInputs& in, Z& num, Z& den) {
+// The audited value as a quotient num / den with den > 0; for the polynomials den = 1 and `unit`
+// is set, so that comparisons skip the multiplication by den. False when the quotient is
+// undefined (den = 0) or the site states no polynomial.
+struct Quotient {
+    Z num, den;
+    bool unit = false;
+};
+
+bool audit_quotient(const AuditInputs& in, Quotient& q) {
+    Z& num = q.num;
+    Z& den = q.den;
     auto P = [&](int k) { return zv(in.p[static_cast<std::size_t>(k)]); };
     switch (in.poly) {
     case AuditPoly::none:
@@ -226,7 +234,7 @@ bool audit_quotient(const AuditInputs& in, Z& num, Z& den) {
         break;
     }
     default:
-        num = audit_value(in), den = Z(1);
+        num = audit_value(in), den = Z(1), q.unit = true;
         break;
     }
     if (to_sign(den) == Sign::zero) return false;
@@ -236,36 +244,31 @@ bool audit_quotient(const AuditInputs& in, Z& num, Z& den) {
 }
 
 // z * den, without the multiplication for the polynomials' den = 1.
-Z times(double z, const Z& den, bool unit) {
-    return unit ? zd(z) : zd(z) * den;
+Z times(double z, const Quotient& q) {
+    return q.unit ? zd(z) : zd(z) * q.den;
 }
 
-int quotient_position(const Z& num, const Z& den, bool unit, double lo, double hi) {
-    if (to_sign(num - times(lo, den, unit)) == Sign::negative) return -1;
-    if (to_sign(num - times(hi, den, unit)) == Sign::positive) return 1;
+int quotient_position(const Quotient& q, double lo, double hi) {
+    if (to_sign(q.num - times(lo, q)) == Sign::negative) return -1;
+    if (to_sign(q.num - times(hi, q)) == Sign::positive) return 1;
     return 0;
-}
-
-bool is_polynomial(AuditPoly p) {
-    return p != AuditPoly::hit_t && p != AuditPoly::inverse_hit_t && p != AuditPoly::hit_difference;
 }
 
 } // namespace
 
 int audit_position(const AuditInputs& in, double lo, double hi) {
-    Z num, den;
-    if (!audit_quotient(in, num, den)) return 0;
-    return quotient_position(num, den, is_polynomial(in.poly), lo, hi);
+    Quotient q;
+    if (!audit_quotient(in, q)) return 0;
+    return quotient_position(q, lo, hi);
 }
 
 AuditCheck audit_check(const AuditInputs& in, double value, double slack) {
-    Z num, den;
-    if (!audit_quotient(in, num, den)) return {};
-    const bool unit = is_polynomial(in.poly);
+    Quotient q;
+    if (!audit_quotient(in, q)) return {};
     AuditCheck c;
-    c.position = quotient_position(num, den, unit, value - slack, value + slack);
-    c.error = std::fabs(CGAL::to_double(num - times(value, den, unit)));
-    if (!unit) c.error /= CGAL::to_double(den);
+    c.position = quotient_position(q, value - slack, value + slack);
+    c.error = std::fabs(CGAL::to_double(q.num - times(value, q)));
+    if (!q.unit) c.error /= CGAL::to_double(q.den);
     return c;
 }
 
