@@ -76,6 +76,9 @@ struct RawSegment {
     int32_t cell;
     EndCode in, out;
     double t_in, t_out, s_in, s_out;
+    // The walk entered this cell through the twin of the previous segment's exit (pushed just
+    // before it): the two ends are one triangle, so they meet exactly, known by construction.
+    bool joined = false;
 };
 
 // Thread-local counters of the ray-cell tests (merged into OracleStats).

@@ -78,11 +78,9 @@ bool exact_less(const EndGeometry& g, const RawSegment& a, const RawSegment& b, 
 }
 
 // Sorts one pixel's segments by exact depth: a double sort, verified pair by pair exactly
-// (consecutive segments must be disjoint), repaired by an exact insertion sort when not.
-// Approximate t values that rounding left out of order are then lowered (counted).
-// Sorts one pixel's segments by exact depth: a double sort, verified pair by pair exactly
 // (consecutive segments must be disjoint), repaired by an exact insertion sort when not (counted
 // in st). disjoint[k] tells whether segment k - 1 ends before k (false: overlapping cells).
+// Segments the walk joined through one triangle need no comparison.
 void sort_segments(const EndGeometry& g, const RayFrame& f, int px, int py, bool presorted,
                    std::vector<RawSegment>& s, std::vector<bool>& disjoint, ExactContext& ctx,
                    OracleStats& st) {
@@ -93,7 +91,7 @@ void sort_segments(const EndGeometry& g, const RayFrame& f, int px, int py, bool
     disjoint.assign(s.size(), true);
     bool sorted = true;
     for (std::size_t k = 1; k < s.size() && sorted; ++k)
-        sorted = precedes(g, s[k - 1], s[k], f, ctx);
+        sorted = s[k].joined || precedes(g, s[k - 1], s[k], f, ctx);
     if (sorted) return;
     ++st.depth_fixes;
     for (std::size_t i = 1; i < s.size(); ++i)

@@ -77,6 +77,8 @@ class Walker {
     const TetLinks* links_;
     std::size_t max_steps_;
     bool force_general_;
+    // The entry triangle that continues the last segment pushed (the twin of its exit), or -1.
+    int32_t joins_ = -1;
 };
 
 // A convex cell entered through in_tri leaves through its one crossed back triangle (the
@@ -118,7 +120,8 @@ void Walker::emit_with_hit(int32_t cell, int32_t in_tri, bool in_strict, const R
     // Two strict crossings are distinct points; otherwise equal plane parameters are a graze.
     if ((in_strict && e.strict) ||
         g_.compare(in_tri, Sign::negative, e.tri, Sign::positive, f_, ctx_) == Sign::negative)
-        out_.push_back({cell, plane_end(in_tri), plane_end(e.tri), hin.t, e.hit.t, hin.s, e.hit.s});
+        out_.push_back({cell, plane_end(in_tri), plane_end(e.tri), hin.t, e.hit.t, hin.s, e.hit.s,
+                        in_tri == joins_});
     else
         ++cc_.grazes;
 }
@@ -277,6 +280,7 @@ int32_t Walker::from(int32_t tri, bool strict, const RayHit* carried) {
     for (std::size_t step = 0; step < max_steps_; ++step) {
         Exit& x = e[step & 1];
         x.tri = -1, x.strict = true, x.next = kViaTwin;
+        const std::size_t pushed = out_.size();
         ++wc_.steps;
         bool ok;
         if (links_ && seed && !force_general_ && links_->cell(cell).walkable) {
@@ -289,6 +293,7 @@ int32_t Walker::from(int32_t tri, bool strict, const RayHit* carried) {
                 ok = convex_step(cell, tri, strict, hin, seed, x);
         }
         if (!ok) return -1;
+        const bool pushed_exit = out_.size() == pushed + 1 && out_.back().out == plane_end(x.tri);
         // The same triangle: the same exact signs, values and hit in the next cell.
         if (x.next >= 0) {
             cell = TetLinks::cell_of(x.next), tri = links_->tri_of(x.next);
@@ -296,9 +301,13 @@ int32_t Walker::from(int32_t tri, bool strict, const RayHit* carried) {
             const int32_t next = x.next == kViaTwin ? cells.twin[static_cast<std::size_t>(x.tri)]
                                  : x.next == TetLink::kExterior ? -1
                                                                 : TetLink::kOther - x.next;
-            if (next < 0) return x.tri;
+            if (next < 0) {
+                joins_ = -1;
+                return x.tri;
+            }
             tri = next, cell = cells.tri_cell[static_cast<std::size_t>(tri)];
         }
+        joins_ = pushed_exit ? tri : -1;
         strict = x.strict, hin = x.hit, seed = &x.seed;
     }
     return -1;
@@ -319,6 +328,7 @@ int32_t Walker::from_eye(const std::vector<int32_t>& eye_cells) {
     const int32_t next = g_.cells().twin[static_cast<std::size_t>(seg.out)];
     if (next < 0) return seg.out;
     const RayHit carried{seg.t_out, seg.s_out};
+    joins_ = next;
     const int32_t x = from(next, false, &carried);
     return x >= 0 ? x : -2;
 }
