@@ -91,13 +91,16 @@ const std::vector<Entry>& entries() {
           "cross_dot, volume) 4x too small, everywhere"},
          Bug::bound_predicates},
         {{"mutant-bound-pixel-edge", "filter bound: edge functions",
-          "the edge-function bound of the scan conversion 4x too small, everywhere"},
+          "the edge-function bound of the scan conversion 16x too small, everywhere (the "
+          "A-buffer's "
+          "affine models carry more slack than 4x: mutants.h)"},
          Bug::bound_pixel_edge},
         {{"mutant-bound-facing", "filter bound: face planes",
           "the face planes' facing bound 4x too small, everywhere"},
          Bug::bound_facing},
         {{"mutant-bound-depth", "filter bound: depth comparisons",
-          "the depth-comparison bound (A-buffer, renderer, oracle) 4x too small, everywhere"},
+          "the depth-comparison bound (A-buffer, renderer, oracle) 16x too small, everywhere (the "
+          "A-buffer's affine models carry more slack than 4x: mutants.h)"},
          Bug::bound_depth},
     };
     return e;
