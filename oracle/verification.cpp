@@ -16,6 +16,11 @@ VerifyResult verify_order(const Oracle& oracle, const Renderer& renderer, const 
     check_permutation(order, n);
     opt.integrator.validate();
     Stopwatch clock;
+    using MeshCheck = VerifyOptions::MeshCheck;
+    if (opt.mesh_check == MeshCheck::always ||
+        (opt.mesh_check == MeshCheck::small_meshes && n <= VerifyOptions::kSmallMeshCells))
+        res.mesh_check = check_overlaps(oracle.topology(), std::max(1u, opt.threads));
+    res.times.mesh_check = clock.lap();
     std::vector<int32_t> pos(n);
     for (std::size_t k = 0; k < order.size(); ++k)
         pos[static_cast<std::size_t>(order[k])] = static_cast<int32_t>(k);

@@ -26,8 +26,8 @@ namespace {
 
 const char* kHelp =
     R"HELP(usage: visorder verify MESH --view V [--sorter S | --order FILE] [--tf TF] [--threads N]
-                      [--size WxH] [--images DIR] [--no-images] [--no-resolve] [--junit FILE]
-                      [--json]
+                      [--size WxH] [--images DIR] [--no-images] [--no-resolve]
+                      [--check | --no-check] [--junit FILE] [--json]
 
 Checks a visibility order for one view against the exact ray-per-pixel oracle: the order
 violations (pixels where a cell met nearer along the pixel's ray is composited before a farther
@@ -47,6 +47,11 @@ options:
                    the dimmed image, as the paper's Fig. 8c) and DIR/render.npy, DIR/oracle.npy
   --no-images      check the order only (no rendering)
   --no-resolve     no exact compositing of cyclic components and non-convex cells
+  --check          the exact test of every cell pair for overlaps (visorder info --check),
+                   whatever the mesh's size; by default it runs on meshes of at most 200,000
+                   cells (about 1-6 s per million cells), as the oracle's rays see only the
+                   overlaps some pixel ray passes through
+  --no-check       never run that test
   --junit FILE     a JUnit XML report (one test case)
   --threads N      threads for the topology, sorting, tracing and rendering (default 1; 0:
                    all); with two or more the oracle's tables are built while the order is
@@ -54,9 +59,9 @@ options:
                    wall time)
 
 PASS needs all of: no order violation, no overlapping cells (the oracle's rays inside two cells
-at once: an invalid mesh, for which no order is right), the image within 1e-5 of the oracle's in
-every channel (--no-images skips that part), and an acyclic view or one resolved: otherwise FAIL
-names each.
+at once, or the exact test of the mesh when it runs: an invalid mesh, for which no order is
+right), the image within 1e-5 of the oracle's in every channel (--no-images skips that part), and
+an acyclic view or one resolved: otherwise FAIL names each.
 
 Cyclic views are resolved by default: SXMPVO orders the strongly connected components of its
 relations back to front, and the renderer composites each cyclic one exactly per pixel (also
@@ -84,6 +89,10 @@ struct VerifyRun {
     int64_t order_skipped_ids = 0; // ids of skipped lower-dimensional cells in --order, ignored
 };
 
+std::vector<std::string> failures(const VerifyResult& r, const VerifyRun& run) {
+    return r.failures(run.cyclic_unresolved);
+}
+
 std::string violation_text(const Mesh& mesh, const OrderCheck& c) {
     std::ostringstream s;
     for (const OrderViolation& v : c.first)
@@ -109,8 +118,8 @@ std::string overlap_text(const Mesh& mesh, const OracleStats& st) {
     return s;
 }
 
-std::string verdict(const VerifyResult& r, bool cyclic) {
-    std::vector<std::string> f = r.failures(cyclic);
+std::string verdict(const VerifyResult& r, const VerifyRun& run) {
+    std::vector<std::string> f = failures(r, run);
     if (f.empty()) return "PASS";
     std::string s = "FAIL:";
     for (std::size_t k = 0; k < f.size(); ++k) s += (k ? ", " : " ") + f[k];
@@ -133,10 +142,10 @@ void report_json(Io& io, const VerifyRun& run, const Topology& topo, const Verif
     w.begin_object()
         .field("mesh", run.mesh_path)
         .field("order", run.order_label)
-        .field("ok", r.passed(run.cyclic_unresolved))
+        .field("ok", failures(r, run).empty())
         .field("order_skipped_ids", run.order_skipped_ids);
     w.key("failed").begin_array();
-    for (const std::string& f : r.failures(run.cyclic_unresolved)) w.value(f);
+    for (const std::string& f : failures(r, run)) w.value(f);
     w.end_array();
     w.key("overlaps").begin_object().field("segment_pairs", r.oracle.overlapping_pairs);
     w.key("examples").begin_array();
@@ -146,7 +155,12 @@ void report_json(Io& io, const VerifyRun& run, const Topology& topo, const Verif
         w.value(topo.mesh().file_id(static_cast<std::size_t>(e.b)));
         w.end_array().key("pixel").begin_array().value(e.i).value(e.j).end_array().end_object();
     }
-    w.end_array().end_object();
+    w.end_array().key("mesh_check");
+    if (r.mesh_check)
+        write_overlaps_json(w, topo.mesh(), *r.mesh_check);
+    else
+        w.null();
+    w.end_object();
     w.key("view");
     write_view(w, run.view);
     w.key("violations");
@@ -177,6 +191,7 @@ void report_json(Io& io, const VerifyRun& run, const Topology& topo, const Verif
         .begin_object()
         .field("read", run.read_s)
         .field("topology", run.topo_s)
+        .field("mesh_check", r.times.mesh_check)
         .field("sort", run.sort_s);
     w.field("oracle_build", run.build_s)
         .field("trace", r.times.trace)
@@ -201,7 +216,11 @@ void report_text(Io& io, const VerifyRun& run, const Topology& topo, const Verif
         io.out << row("bit-identical pixels",
                       group(r.order.pixels - r.image.differing) + " of " + group(r.order.pixels));
     }
-    io.out << row("overlapping cells", overlap_text(topo.mesh(), r.oracle));
+    io.out << row("overlaps on rays", overlap_text(topo.mesh(), r.oracle));
+    if (r.mesh_check)
+        io.out << overlaps_text(topo.mesh(), *r.mesh_check, "mesh check");
+    else
+        io.out << row("mesh check", "not run (--check: the exact test of every cell pair)");
     std::string cyc = "none";
     if (run.cyclic) cyc = std::to_string(run.cycles.size()) + " reported (see visorder cycles)";
     if (!run.units.empty())
@@ -210,14 +229,16 @@ void report_text(Io& io, const VerifyRun& run, const Topology& topo, const Verif
                " composited exactly per pixel (" + group(r.render.exact_cells) +
                " cells composited exactly in all, non-convex ones included)";
     io.out << row("cycles", cyc);
-    io.out << row("times", "sort " + format_seconds(run.sort_s) + ", oracle " +
+    const std::string check_time =
+        r.mesh_check ? "mesh check " + format_seconds(r.times.mesh_check) + ", " : "";
+    io.out << row("times", check_time + "sort " + format_seconds(run.sort_s) + ", oracle " +
                                format_seconds(run.build_s + r.times.trace) + ", check " +
                                format_seconds(r.times.check) + ", render " +
                                format_seconds(r.times.render) + ", reference " +
                                format_seconds(r.times.reference));
     io.out << row("exact adjudications",
                   group(static_cast<int64_t>(r.oracle.exact.total())) + " (oracle)");
-    io.out << "  " << verdict(r, run.cyclic_unresolved) << "\n";
+    io.out << "  " << verdict(r, run) << "\n";
 }
 
 int run_verify(const std::vector<std::string>& argv, Io& io) {
@@ -231,6 +252,8 @@ int run_verify(const std::vector<std::string>& argv, Io& io) {
                {"images", true},
                {"no-images", false},
                {"no-resolve", false},
+               {"check", false},
+               {"no-check", false},
                {"junit", true},
                {"scalar", true},
                {"json", false},
@@ -245,6 +268,7 @@ int run_verify(const std::vector<std::string>& argv, Io& io) {
         throw UsageError("verify: --order names tetrahedra by their own ids: --cell-ids parent "
                          "cannot say which tetrahedron of a file cell a line means");
     args.exclusive("images", "no-images");
+    args.exclusive("check", "no-check");
     std::string sorter_name = args.value("order") ? "" : checked_sorter_name(args);
     run.order_label =
         args.value("order") ? "order " + *args.value("order") : "sorter " + sorter_name;
@@ -292,13 +316,17 @@ int run_verify(const std::vector<std::string>& argv, Io& io) {
     vo_opt.threads = threads, vo_opt.images = !args.flag("no-images"),
     vo_opt.keep_images = args.value("images").has_value();
     vo_opt.resolve = resolve, vo_opt.units = resolve ? &run.units : nullptr;
+    using MeshCheck = VerifyOptions::MeshCheck;
+    vo_opt.mesh_check = args.flag("check")      ? MeshCheck::always
+                        : args.flag("no-check") ? MeshCheck::never
+                                                : MeshCheck::small_meshes;
     VerifyResult r = verify_order(oracle, renderer, cam, order, tf, vo_opt);
     if (args.value("images")) write_images(r, *args.value("images"));
     if (args.flag("json"))
         report_json(io, run, topo, r);
     else
         report_text(io, run, topo, r);
-    bool ok = r.passed(run.cyclic_unresolved);
+    bool ok = failures(r, run).empty();
     if (auto junit = args.value("junit")) {
         JunitCase c{"verify " + run.order_label + " " + view_arg.label(),
                     "visorder.verify",
@@ -308,8 +336,8 @@ int run_verify(const std::vector<std::string>& argv, Io& io) {
                     "",
                     false};
         if (!ok) {
-            c.message = verdict(r, run.cyclic_unresolved) + " (" + group(r.order.violating_pixels) +
-                        " violating pixels)";
+            c.message =
+                verdict(r, run) + " (" + group(r.order.violating_pixels) + " violating pixels)";
             c.details = violation_text(mesh, r.order);
         }
         write_junit(*junit, "visorder verify", {c});

@@ -206,16 +206,15 @@ std::string pair_text(const Mesh& m, const OverlapPair& p) {
 
 } // namespace
 
-std::string overlaps_text(const Mesh& m, const OverlapReport& r) {
+std::string overlaps_text(const Mesh& m, const OverlapReport& r, const std::string& label) {
     std::string t;
     if (r.ok()) {
-        t = row("overlapping cells", "none (exact: " + group(r.exterior_tris) +
-                                         " exterior triangles against " + group(r.candidates) +
-                                         " nearby cells, " + format_seconds(r.seconds) + ")");
+        t = row(label, "none (exact: " + group(r.exterior_tris) + " exterior triangles against " +
+                           group(r.candidates) + " nearby cells, " + format_seconds(r.seconds) +
+                           ")");
     } else {
-        t = row("overlapping cells", plural(r.pairs, "pair", "pairs") +
-                                         (r.pairs_truncated ? " or more" : "") +
-                                         ": the mesh is invalid (no order is right)");
+        t = row(label, plural(r.pairs, "pair", "pairs") + (r.pairs_truncated ? " or more" : "") +
+                           ": the mesh is invalid (no order is right)");
         for (const OverlapPair& p : r.first) t += "    " + pair_text(m, p) + "\n";
     }
     if (r.unchecked_cells > 0)

@@ -34,7 +34,8 @@ std::string cycles_text(const Topology& topo, const SortResult& r);
 void write_cycles_members(JsonWriter& w, const Topology& topo, const SortResult& r);
 
 // The exact overlap check (info --check, render --check): rows of text, and its JSON object.
-std::string overlaps_text(const Mesh& m, const OverlapReport& r);
+std::string overlaps_text(const Mesh& m, const OverlapReport& r,
+                          const std::string& label = "overlapping cells");
 void write_overlaps_json(JsonWriter& w, const Mesh& m, const OverlapReport& o);
 
 } // namespace vo::cli

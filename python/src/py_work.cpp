@@ -143,11 +143,28 @@ void add_verify_result(nb::dict& d, const Mesh& mesh, VerifyResult&& r, bool cyc
         ov.append(nb::make_tuple(e.i, e.j, mesh.file_id(static_cast<std::size_t>(e.a)),
                                  mesh.file_id(static_cast<std::size_t>(e.b))));
     d["overlap_examples"] = ov;
+    if (r.mesh_check) {
+        nb::list ex;
+        for (const OverlapPair& p : r.mesh_check->first)
+            ex.append(
+                nb::make_tuple(mesh.file_id(static_cast<std::size_t>(p.a)),
+                               mesh.file_id(static_cast<std::size_t>(p.b)),
+                               p.kind == OverlapPair::Kind::coincident ? "coincident" : "crossing",
+                               nb::make_tuple(p.tri[0], p.tri[1], p.tri[2])));
+        nb::dict mc;
+        mc["pairs"] = r.mesh_check->pairs, mc["examples"] = ex;
+        mc["unchecked_cells"] = r.mesh_check->unchecked_cells;
+        mc["seconds"] = r.mesh_check->seconds;
+        d["mesh_check"] = mc;
+    } else {
+        d["mesh_check"] = nb::none();
+    }
     nb::list failed;
     for (const std::string& f : r.failures(cyclic)) failed.append(nb::str(f.c_str()));
     d["failed"] = failed;
     d["oracle"] = oracle_stats_dict(r.oracle);
     nb::dict t;
+    t["mesh_check"] = r.times.mesh_check;
     t["trace"] = r.times.trace, t["check"] = r.times.check, t["render"] = r.times.render;
     t["reference"] = r.times.reference;
     d["times_s"] = t;
@@ -157,8 +174,12 @@ void add_verify_result(nb::dict& d, const Mesh& mesh, VerifyResult&& r, bool cyc
 
 nb::dict verify_raw(const MeshHandle& mh, const View& view, nb::handle order,
                     const std::string& tf_text, const std::string& integrator, int threads,
-                    bool images, bool keep_images, std::size_t max_examples) {
+                    bool images, bool keep_images, std::size_t max_examples, nb::handle check) {
     VerifyOptions opt;
+    using MeshCheck = VerifyOptions::MeshCheck;
+    opt.mesh_check = check.is_none()         ? MeshCheck::small_meshes
+                     : nb::cast<bool>(check) ? MeshCheck::always
+                                             : MeshCheck::never;
     opt.threads = resolve_threads(threads);
     opt.images = images, opt.keep_images = images && keep_images;
     opt.max_examples = max_examples;
@@ -287,7 +308,7 @@ void bind_work(nb::module_& m) {
 #ifdef VISORDER_WITH_ORACLE
     m.def("_verify", &verify_raw, nb::arg("mesh"), nb::arg("view"), nb::arg("order"), nb::arg("tf"),
           nb::arg("integrator"), nb::arg("threads"), nb::arg("images"), nb::arg("keep_images"),
-          nb::arg("max_examples"));
+          nb::arg("max_examples"), nb::arg("check").none());
     m.def("_oracle", &oracle_raw, nb::arg("mesh"), nb::arg("view"), nb::arg("tf"),
           nb::arg("integrator"), nb::arg("threads"));
     m.attr("has_oracle") = true;

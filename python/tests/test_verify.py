@@ -133,3 +133,23 @@ def test_threads_give_the_same_results(helix):
     assert np.array_equal(one.order, two.order)
     assert np.array_equal(visorder.oracle(helix, view, threads=1),
                           visorder.oracle(helix, view, threads=0))
+
+
+def test_overlap_no_pixel_ray_sees_fails_by_the_mesh_check():
+    """Two tetrahedra overlapping in a sliver near a corner: no pixel centre of a 16x16 view
+    meets it, so only the exact test of the whole mesh (on by default for small meshes) can say
+    the mesh is invalid; check=False leaves the rays' evidence alone."""
+    points = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1],
+                       [0.999, 0.0003, 0.0003], [2, 0, 0], [1, 1, 0], [1, 0, 1]], dtype=float)
+    mesh = visorder.Mesh(points, (np.array([0, 4, 8]), np.arange(8)), np.array([10, 10]))
+    view = visorder.View.auto(mesh, (1, 1, 1), (16, 16))
+    r = visorder.verify(mesh, view)
+    assert r.overlaps == 0  # the rays miss it
+    assert r.mesh_check["pairs"] == 1 and not r.passed
+    assert "overlapping cells (the mesh is invalid)" in r.failed
+    a, b, kind, tri = r.mesh_check["examples"][0]
+    assert {a, b} == {0, 1} and kind == "crossing" and len(tri) == 3
+    assert visorder.verify(mesh, view, check=False).mesh_check is None
+    ok = visorder.verify(visorder.Mesh(points[:4], (np.array([0, 4]), np.arange(4)),
+                                       np.array([10])), view)
+    assert ok.mesh_check["pairs"] == 0 and ok.passed

@@ -72,19 +72,22 @@ def sort(mesh: Mesh, view: View, sorter: str = "sxmpvo", threads: int = 1, *,
 def verify(mesh: Mesh, view: View, order: OrderLike = "sxmpvo", *,
            tf: TransferFunctionLike = "default", integrator: str = "exact", threads: int = 1,
            images: bool = True, keep_images: bool = False,
-           max_examples: int = 10) -> VerifyResult:
+           max_examples: int = 10, check: Optional[bool] = None) -> VerifyResult:
     """Checks an order against the exact ray-per-pixel oracle (``visorder verify``).
 
     `order`: your renderer's order as cell ids back to front (ids of skipped lower-dimensional
     cells, which VTK's sorts include, are ignored and counted), a SortResult, or a sorter's name.
     Returns the violating pixels (the first `max_examples` listed), the image error of the
     software renderer in that order against the oracle's image (images=False: order only;
-    keep_images: both images in the result), overlaps and cycles; ``result.passed``."""
+    keep_images: both images in the result), overlaps and cycles; ``result.passed``.
+    `check`: the exact overlap test of the whole mesh (``visorder info --check``), which finds
+    overlaps no pixel ray passes through: None runs it on meshes of at most 200,000 cells (as
+    the command line), True always, False never; its result is ``result.mesh_check``."""
     if not has_oracle:
         raise RuntimeError("visorder was built without Embree: verify() needs the oracle")
     return VerifyResult._from(_visorder._verify(mesh, view, _order_arg(order), _tf_text(tf),
                                                 integrator, threads, images, keep_images,
-                                                max_examples))
+                                                max_examples, check))
 
 
 def render(mesh: Mesh, view: View, order: Optional[OrderLike] = None, *,

@@ -70,6 +70,12 @@ class Cycle:
         return f"{chain} ({len(self.cells)} cells, component of {self.component_size}, {status})"
 
 
+def _mesh_check(m: Optional[dict]) -> Optional[dict]:
+    if m is None:
+        return None
+    return dict(m, examples=tuple((a, b, kind, tuple(tri)) for a, b, kind, tri in m["examples"]))
+
+
 def _cycles_fields(d: dict) -> dict:
     return dict(cyclic=d["cyclic"], cyclic_components=d["cyclic_components"],
                 cycles=tuple(Cycle._from(c) for c in d["cycles"]),
@@ -141,7 +147,10 @@ class VerifyResult:
     (``violations`` lists the first few); ``image_error``: the renderer in this order against the
     oracle's image (None with images=False); ``overlaps``: pairs of segments the oracle found
     overlapping exactly (cells that overlap: no order can be right there; 0 for a valid mesh),
-    ``overlap_examples`` the first few as (i, j, cell, cell) in the file's ids;
+    ``overlap_examples`` the first few as (i, j, cell, cell) in the file's ids; ``mesh_check``:
+    the exact overlap test of the whole mesh when it ran (None otherwise), a dict with
+    ``pairs``, ``examples`` as (cell, cell, "crossing" or "coincident", exterior triangle's point
+    ids), ``unchecked_cells`` and ``seconds``;
     the cycles of the sorter when the order was a sorter's; ``ignored_cells``: ids of skipped
     lower-dimensional cells the order contained. ``passed``: the command line's PASS (no
     violation, no overlapping cells, the image within 1e-5, an acyclic view); ``failed``: what
@@ -155,6 +164,7 @@ class VerifyResult:
     image_error: Optional[ImageError]
     overlaps: int
     overlap_examples: Tuple[Tuple[int, int, int, int], ...]
+    mesh_check: Optional[dict]
     failed: Tuple[str, ...]
     sorter: Optional[str]
     ignored_cells: int
@@ -182,7 +192,7 @@ class VerifyResult:
                    violations=tuple(Violation(*v) for v in d["violations"]),
                    image_error=ImageError._from(d["image_error"]), overlaps=d["overlaps"],
                    overlap_examples=tuple(tuple(o) for o in d["overlap_examples"]),
-                   failed=tuple(d["failed"]),
+                   mesh_check=_mesh_check(d["mesh_check"]), failed=tuple(d["failed"]),
                    sorter=d["sorter"], ignored_cells=d["ignored_cells"],
                    oracle_stats=d["oracle"], times_s=d["times_s"], rendered=d.get("rendered"),
                    reference=d.get("reference"), **_cycles_fields(d))

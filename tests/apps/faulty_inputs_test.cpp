@@ -20,7 +20,41 @@ std::string overlapping_tets() {
     return path;
 }
 
+// Two tetrahedra that overlap only in a sliver near the corner (1, 0, 0) of the first: no pixel
+// centre of a 16x16 view sees it, so the oracle's rays do not; `verify` printed PASS.
+std::string corner_overlap() {
+    std::string path = scratch("corner_overlap.vtk");
+    write_file(path, "# vtk DataFile Version 3.0\ntets overlapping in a corner\nASCII\n"
+                     "DATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n"
+                     "0 0 0\n1 0 0\n0 1 0\n0 0 1\n0.999 0.0003 0.0003\n2 0 0\n1 1 0\n"
+                     "1 0 1\nCELLS 2 10\n4 0 1 2 3\n4 4 5 6 7\nCELL_TYPES 2\n10\n10\n");
+    return path;
+}
+
 } // namespace
+
+// The exact mesh check runs by default on small meshes: an overlap the rays miss fails too, with
+// the cells and the exterior face as evidence; --no-check leaves only the rays' evidence.
+TEST(Overlaps, VerifyChecksTheMeshWhereNoRaySeesTheOverlap) {
+    const std::vector<std::string> base = {"verify", corner_overlap(), "--view",
+                                           "auto",   "--size",         "16x16"};
+    RunResult r = run_visorder(base);
+    EXPECT_EXIT_CODE(r, 1);
+    EXPECT_NE(r.out.find("FAIL: overlapping cells"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("cells 0 and 1: the exterior face"), std::string::npos) << r.out;
+    std::vector<std::string> js = base;
+    js.push_back("--json");
+    Json j = parse_json(run_visorder(js));
+    EXPECT_FALSE(member_at(j, "ok")->as_bool());
+    EXPECT_EQ(number_at(j, "overlaps.mesh_check.pairs"), 1);
+    std::vector<std::string> skip = base;
+    skip.push_back("--no-check");
+    RunResult unchecked = run_visorder(skip);
+    EXPECT_NE(unchecked.out.find("mesh check                not run"), std::string::npos)
+        << unchecked.out;
+    skip.push_back("--check");
+    EXPECT_EXIT_CODE(run_visorder(skip), 2); // exclusive options
+}
 
 TEST(Overlaps, VerifyFailsAndNamesTheCellsAndAPixel) {
     RunResult r = run_visorder({"verify", overlapping_tets(), "--view", "auto"});
@@ -68,6 +102,7 @@ TEST(Overlaps, AValidMeshPassesEverywhere) {
     EXPECT_EXIT_CODE(run_visorder({"info", mesh, "--check"}), 0);
     RunResult v = run_visorder({"verify", mesh, "--view", "auto", "--size", "48x48"});
     EXPECT_EXIT_CODE(v, 0);
+    EXPECT_NE(v.out.find("mesh check                none (exact"), std::string::npos) << v.out;
     EXPECT_NE(v.out.find("PASS"), std::string::npos);
 }
 
