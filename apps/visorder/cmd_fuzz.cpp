@@ -94,7 +94,7 @@ options:
   --progress         the progress line even when standard error is not a terminal
   --json             print the summary as JSON
   --self-test        measure this campaign setting: a campaign of it against each built-in
-                     mutant (--seconds S each, default 3, or --cases N each: deterministic),
+                     mutant (--cases N each, default 300: deterministic; or --seconds S each),
                      stopping at the first failure; prints
                      per mutant whether it was killed, by which failure kind, when and in which
                      case, then the mutation score and the median time to kill. Exit 0 when
@@ -309,13 +309,20 @@ int run_replay_mode(const Args& a, Io& io) {
 }
 
 // --self-test: a short campaign of this setting against every built-in mutant.
+// The self-test's default budget: the default setting kills its last mutants at cases 123 and
+// 136 (mutant-bound-facing, mutant-eye-plane; docs/fuzz-campaigns.md).
+constexpr int64_t kDefaultSelfTestCases = 300;
+
 int run_self_test_mode(const Args& a, Io& io) {
     for (const char* o : {"resume", "resumable", "shard", "sorter", "order-cmd"})
         if (a.has(o)) throw UsageError(std::string("fuzz: --self-test takes no --") + o);
     campaign::SelfTestOptions st;
     st.base = config_from_args(a);
-    st.cases = a.integer("cases", -1, 1, int64_t(1) << 40);
-    st.seconds = a.real("seconds", st.cases > 0 ? -1 : 3, 0.01, 1e6);
+    // Neither budget given: kDefaultSelfTestCases cases each, the same on every machine (a time
+    // budget of a few seconds gave fewer cases than two mutants need on a loaded machine).
+    const bool timed = a.has("seconds");
+    st.cases = a.integer("cases", timed ? -1 : kDefaultSelfTestCases, 1, int64_t(1) << 40);
+    st.seconds = a.real("seconds", -1, 0.01, 1e6);
     st.workers = static_cast<unsigned>(a.integer("threads", 2, 0, 1024));
     if (st.workers == 0) st.workers = hardware_threads();
     if (auto m = a.value("mutants")) st.mutants = campaign::split_list(*m, "fuzz: --mutants");

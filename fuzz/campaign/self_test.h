@@ -20,8 +20,8 @@ namespace vo::campaign {
 
 struct SelfTestOptions {
     CampaignConfig base; // the setting measured (its sorter and order_cmd are replaced)
-    double seconds = 3;  // wall-clock budget of each campaign (-1: none)
-    int64_t cases = -1;  // or the case indices 0..cases-1 (deterministic; -1: none)
+    double seconds = -1; // wall-clock budget of each campaign (-1: none)
+    int64_t cases = 300; // or the case indices 0..cases-1 (deterministic; -1: none)
     unsigned workers = 2;
     std::string out_dir;              // one campaign folder per mutant: OUT/<name>
     std::vector<std::string> mutants; // empty: every mutant
