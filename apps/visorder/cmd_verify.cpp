@@ -89,10 +89,6 @@ struct VerifyRun {
     int64_t order_skipped_ids = 0; // ids of skipped lower-dimensional cells in --order, ignored
 };
 
-std::vector<std::string> failures(const VerifyResult& r, const VerifyRun& run) {
-    return r.failures(run.cyclic_unresolved);
-}
-
 std::string violation_text(const Mesh& mesh, const OrderCheck& c) {
     std::ostringstream s;
     for (const OrderViolation& v : c.first)
@@ -118,8 +114,8 @@ std::string overlap_text(const Mesh& mesh, const OracleStats& st) {
     return s;
 }
 
-std::string verdict(const VerifyResult& r, const VerifyRun& run) {
-    std::vector<std::string> f = failures(r, run);
+std::string verdict(const VerifyResult& r, bool cyclic) {
+    std::vector<std::string> f = r.failures(cyclic);
     if (f.empty()) return "PASS";
     std::string s = "FAIL:";
     for (std::size_t k = 0; k < f.size(); ++k) s += (k ? ", " : " ") + f[k];
@@ -142,10 +138,10 @@ void report_json(Io& io, const VerifyRun& run, const Topology& topo, const Verif
     w.begin_object()
         .field("mesh", run.mesh_path)
         .field("order", run.order_label)
-        .field("ok", failures(r, run).empty())
+        .field("ok", r.passed(run.cyclic_unresolved))
         .field("order_skipped_ids", run.order_skipped_ids);
     w.key("failed").begin_array();
-    for (const std::string& f : failures(r, run)) w.value(f);
+    for (const std::string& f : r.failures(run.cyclic_unresolved)) w.value(f);
     w.end_array();
     w.key("overlaps").begin_object().field("segment_pairs", r.oracle.overlapping_pairs);
     w.key("examples").begin_array();
@@ -238,7 +234,7 @@ void report_text(Io& io, const VerifyRun& run, const Topology& topo, const Verif
                                format_seconds(r.times.reference));
     io.out << row("exact adjudications",
                   group(static_cast<int64_t>(r.oracle.exact.total())) + " (oracle)");
-    io.out << "  " << verdict(r, run) << "\n";
+    io.out << "  " << verdict(r, run.cyclic_unresolved) << "\n";
 }
 
 int run_verify(const std::vector<std::string>& argv, Io& io) {
@@ -326,7 +322,7 @@ int run_verify(const std::vector<std::string>& argv, Io& io) {
         report_json(io, run, topo, r);
     else
         report_text(io, run, topo, r);
-    bool ok = failures(r, run).empty();
+    bool ok = r.passed(run.cyclic_unresolved);
     if (auto junit = args.value("junit")) {
         JunitCase c{"verify " + run.order_label + " " + view_arg.label(),
                     "visorder.verify",
@@ -336,8 +332,8 @@ int run_verify(const std::vector<std::string>& argv, Io& io) {
                     "",
                     false};
         if (!ok) {
-            c.message =
-                verdict(r, run) + " (" + group(r.order.violating_pixels) + " violating pixels)";
+            c.message = verdict(r, run.cyclic_unresolved) + " (" + group(r.order.violating_pixels) +
+                        " violating pixels)";
             c.details = violation_text(mesh, r.order);
         }
         write_junit(*junit, "visorder verify", {c});

@@ -233,7 +233,7 @@ void write_overlaps_json(JsonWriter& w, const Mesh& m, const OverlapReport& o) {
         w.begin_object().key("cells").begin_array();
         w.value(m.file_id(static_cast<std::size_t>(p.a)));
         w.value(m.file_id(static_cast<std::size_t>(p.b))).end_array();
-        w.field("kind", p.kind == OverlapPair::Kind::coincident ? "coincident" : "crossing");
+        w.field("kind", OverlapPair::kind_name(p.kind));
         w.key("exterior_triangle").begin_array();
         for (int32_t v : p.tri) w.value(v);
         w.end_array().end_object();

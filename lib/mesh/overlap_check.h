@@ -35,6 +35,9 @@ namespace vo {
 
 struct OverlapPair {
     enum class Kind : uint8_t { crossing, coincident };
+    static const char* kind_name(Kind k) {
+        return k == Kind::coincident ? "coincident" : "crossing";
+    }
     int32_t a = -1, b = -1;       // cells (mesh indices): a's exterior triangle, b's interior
     std::array<int32_t, 3> tri{}; // the exterior triangle of a (point ids)
     Kind kind = Kind::crossing;

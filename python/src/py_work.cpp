@@ -146,11 +146,10 @@ void add_verify_result(nb::dict& d, const Mesh& mesh, VerifyResult&& r, bool cyc
     if (r.mesh_check) {
         nb::list ex;
         for (const OverlapPair& p : r.mesh_check->first)
-            ex.append(
-                nb::make_tuple(mesh.file_id(static_cast<std::size_t>(p.a)),
-                               mesh.file_id(static_cast<std::size_t>(p.b)),
-                               p.kind == OverlapPair::Kind::coincident ? "coincident" : "crossing",
-                               nb::make_tuple(p.tri[0], p.tri[1], p.tri[2])));
+            ex.append(nb::make_tuple(mesh.file_id(static_cast<std::size_t>(p.a)),
+                                     mesh.file_id(static_cast<std::size_t>(p.b)),
+                                     OverlapPair::kind_name(p.kind),
+                                     nb::make_tuple(p.tri[0], p.tri[1], p.tri[2])));
         nb::dict mc;
         mc["pairs"] = r.mesh_check->pairs, mc["examples"] = ex;
         mc["unchecked_cells"] = r.mesh_check->unchecked_cells;

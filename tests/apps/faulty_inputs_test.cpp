@@ -11,24 +11,24 @@ using namespace vo::test;
 
 namespace {
 
-std::string overlapping_tets() {
-    std::string path = scratch("overlap.vtk");
-    write_file(path, "# vtk DataFile Version 3.0\ntwo overlapping tets\nASCII\n"
-                     "DATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n"
-                     "0 0 0\n1 0 0\n0 1 0\n0 0 1\n0.1 0.1 0.1\n1.1 0.1 0.1\n0.1 1.1 0.1\n"
-                     "0.1 0.1 1.1\nCELLS 2 10\n4 0 1 2 3\n4 4 5 6 7\nCELL_TYPES 2\n10\n10\n");
+// The corner tetrahedron (points 0-3) and a second tetrahedron of points 4-7 (`second`, four
+// points as VTK text), in one legacy file.
+std::string two_tets(const std::string& name, const std::string& second) {
+    std::string path = scratch(name);
+    write_file(path, "# vtk DataFile Version 3.0\ntwo tets\nASCII\n"
+                     "DATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n" +
+                         second + "CELLS 2 10\n4 0 1 2 3\n4 4 5 6 7\nCELL_TYPES 2\n10\n10\n");
     return path;
+}
+
+std::string overlapping_tets() {
+    return two_tets("overlap.vtk", "0.1 0.1 0.1\n1.1 0.1 0.1\n0.1 1.1 0.1\n0.1 0.1 1.1\n");
 }
 
 // Two tetrahedra that overlap only in a sliver near the corner (1, 0, 0) of the first: no pixel
 // centre of a 16x16 view sees it, so the oracle's rays do not; `verify` printed PASS.
 std::string corner_overlap() {
-    std::string path = scratch("corner_overlap.vtk");
-    write_file(path, "# vtk DataFile Version 3.0\ntets overlapping in a corner\nASCII\n"
-                     "DATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n"
-                     "0 0 0\n1 0 0\n0 1 0\n0 0 1\n0.999 0.0003 0.0003\n2 0 0\n1 1 0\n"
-                     "1 0 1\nCELLS 2 10\n4 0 1 2 3\n4 4 5 6 7\nCELL_TYPES 2\n10\n10\n");
-    return path;
+    return two_tets("corner_overlap.vtk", "0.999 0.0003 0.0003\n2 0 0\n1 1 0\n1 0 1\n");
 }
 
 } // namespace
